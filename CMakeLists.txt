@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.22)
+project(sphfsi VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SPHFSI_NATIVE "Compile for the host CPU (-march=native)" OFF)
+option(SPHFSI_WERROR "Treat warnings as errors" OFF)
+option(SPHFSI_TESTS "Build the test suite" ON)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+# Warnings and the flags the pair loops need to vectorise: without
+# -fno-math-errno g++ keeps a scalar sqrt call inside "vectorised" loops.
+add_library(sphfsi_options INTERFACE)
+target_compile_options(sphfsi_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  -fno-math-errno
+  $<$<BOOL:${SPHFSI_WERROR}>:-Werror>
+  $<$<BOOL:${SPHFSI_NATIVE}>:-march=native>)
+
+add_subdirectory(libsph)
+add_subdirectory(apps)
+
+if(SPHFSI_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,9 @@
+# The case-file reader is a library of its own so that the tests can use it.
+add_library(sphfsi_case STATIC CaseFile.cpp)
+target_include_directories(sphfsi_case PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sphfsi_case
+  PUBLIC sph_headers
+  PRIVATE sphfsi_options tomlplusplus::tomlplusplus fmt::fmt)
+
+add_executable(sphfsi main.cpp Run.cpp)
+target_link_libraries(sphfsi PRIVATE sphfsi_options sphfsi_case sph::sph CLI11::CLI11 fmt::fmt)

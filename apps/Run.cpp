@@ -1,0 +1,188 @@
+#include "Run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <sph/Error.hpp>
+#include <sph/Probes.hpp>
+#include <sph/Simulation.hpp>
+#include <sph/io/CsvWriter.hpp>
+#include <sph/io/FrameWriter.hpp>
+
+namespace sphfsi::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string duration(double s) {
+  if (!std::isfinite(s)) return "?";
+  const long t = std::lround(s);
+  if (t >= 3600) return fmt::format("{}h{:02d}m", t / 3600, (t / 60) % 60);
+  if (t >= 60) return fmt::format("{}m{:02d}s", t / 60, t % 60);
+  return fmt::format("{}s", t);
+}
+
+const char* kernelName(sph::KernelType k) {
+  return k == sph::KernelType::CubicSpline ? "cubic B-spline" : "Wendland C2";
+}
+
+template <int D>
+void report(const sph::Simulation<D>& sim) {
+  const auto& p = sim.params();
+  const auto& P = sim.particles();
+  const auto dg = sim.diagnostics();
+  const auto& dom = sim.domain();
+  fmt::print("case      {} ({}D)\n", p.name, D);
+  fmt::print("particles {} fluid, {} boundary ({} total)\n", dg.fluid_particles,
+             P.size() - dg.fluid_particles, P.size());
+  fmt::print("kernel    {}, dp = {:g} m, h = {:g} m ({:g} dp), support 2h\n",
+             kernelName(p.numerics.kernel), p.numerics.spacing, sim.h(), p.numerics.h_factor);
+  fmt::print("EOS       Murnaghan: rho0 = {:g} kg/m^3, gamma = {:g}, k0 = {:.6g} Pa, c0 = {:.6g} m/s\n",
+             sim.eos().rho0, sim.eos().gamma, sim.eos().k0, sim.eos().c0());
+  fmt::print("viscosity artificial Q1 = {:g} (quadratic), Q2 = {:g} (linear); dynamic {:g} Pa s\n",
+             p.fluid.q1, p.fluid.q2, p.fluid.viscosity);
+  fmt::print("Shepard   {}\n", p.numerics.shepard_every > 0
+                                   ? fmt::format("every {} steps", p.numerics.shepard_every)
+                                   : std::string("off"));
+  const auto& L = sim.dtLimits();
+  fmt::print("dt        {:.4g} s at start, limited by {} (sound {:.3g}, force {:.3g}, viscous {:.3g}); "
+             "CFL {:g}\n",
+             L.dt(), L.limiting(), L.sound, L.force, L.viscous, p.numerics.cfl);
+  std::string lo, hi;
+  for (int d = 0; d < D; ++d) {
+    lo += fmt::format("{}{:g}", d ? ", " : "", dom.min[d]);
+    hi += fmt::format("{}{:g}", d ? ", " : "", dom.max[d]);
+  }
+  fmt::print("domain    [{}] .. [{}] m; particles leaving it are removed\n", lo, hi);
+  fmt::print("threads   {}\n", omp_get_max_threads());
+  std::fflush(stdout);
+}
+
+template <int D>
+void runD(const sph::CaseParams& params, const RunOptions& opt) {
+  sph::Simulation<D> sim(params);  // may throw before anything is written
+  report(sim);
+  const double mass0 = sim.diagnostics().fluid_mass;
+
+  sph::io::FrameWriter frames(opt.output, params.name);
+  std::vector<std::string> names;
+  for (const auto& pr : params.probes) names.push_back(pr.name);
+  std::unique_ptr<sph::io::CsvWriter> probes;
+  if (!names.empty())
+    probes = std::make_unique<sph::io::CsvWriter>(opt.output / "probes.csv", names);
+  sph::io::CsvWriter energy(opt.output / "diagnostics.csv",
+                            {"dt", "kinetic_energy", "fluid_mass", "max_speed", "lost_fluid"});
+  auto sample = [&]() {
+    if (probes) probes->row(sim.time(), sph::evaluateProbes(sim));
+    const auto dg = sim.diagnostics();
+    energy.row(sim.time(), {sim.nextDt(), dg.kinetic_energy, dg.fluid_mass, dg.max_speed,
+                            static_cast<double>(dg.lost_fluid)});
+  };
+
+  const double tEnd = params.numerics.end_time;
+  const double fEvery = params.output.frame_interval;
+  const double pEvery = params.output.probe_interval;
+  double nextFrame = fEvery, nextProbe = pEvery;
+  frames.write(sim);
+  sample();
+
+  const auto start = Clock::now();
+  auto lastReport = start;
+  std::int64_t lastSteps = 0;
+  const std::size_t n = sim.particles().size();
+  while (sim.time() < tEnd) {
+    const double dt = sim.nextDt();
+    if (!(dt > 0.0) || !std::isfinite(dt) || dt < 1e-12 * tEnd)
+      throw sph::Error(fmt::format(
+          "the simulation became unstable at t = {:.6g} s (dt = {:.3g} s); reduce numerics.cfl or "
+          "the spacing, or raise fluid.q1/q2",
+          sim.time(), dt));
+    sim.step();
+    if (pEvery == 0.0 || sim.time() >= nextProbe) {
+      sample();
+      while (nextProbe <= sim.time()) nextProbe += pEvery;
+    }
+    if (fEvery > 0.0 && sim.time() >= nextFrame && sim.time() < tEnd) {
+      frames.write(sim);
+      while (nextFrame <= sim.time()) nextFrame += fEvery;
+    }
+    const auto now = Clock::now();
+    const double since = std::chrono::duration<double>(now - lastReport).count();
+    if (since >= opt.progress_seconds) {
+      const double elapsed = std::chrono::duration<double>(now - start).count();
+      const double rate = static_cast<double>(sim.steps() - lastSteps) / since;
+      const double eta = elapsed * (tEnd - sim.time()) / std::max(sim.time(), 1e-300);
+      fmt::print("t = {:.4f}/{:g} s  dt = {:.3e} s  step {}  {:.0f} steps/s  ETA {}\n",
+                 sim.time(), tEnd, sim.nextDt(), sim.steps(), rate, duration(eta));
+      std::fflush(stdout);
+      lastReport = now;
+      lastSteps = sim.steps();
+    }
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  frames.write(sim);
+  if (pEvery != 0.0) sample();
+  const auto dg = sim.diagnostics();
+  fmt::print("done      t = {:.6g} s in {} steps, wall {:.2f} s, {:.3g} particle-steps/s "
+             "({:.3g} us per particle-step)\n",
+             sim.time(), sim.steps(), wall, static_cast<double>(n) * static_cast<double>(sim.steps()) / wall,
+             1e6 * wall / (static_cast<double>(n) * static_cast<double>(sim.steps())));
+  fmt::print("fluid     mass {:.9g} kg (change {:.3g}), {} particles lost through the domain\n",
+             dg.fluid_mass, dg.fluid_mass - mass0, dg.lost_fluid);
+  fmt::print("output    {} ({} frames){}\n", frames.collectionPath().string(), frames.frames(),
+             probes ? ", probes.csv" : "");
+}
+
+template <int D>
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+template <int D>
+void benchD(sph::CaseParams params, const BenchOptions& opt) {
+  std::vector<double> spacings = opt.spacings;
+  if (spacings.empty()) spacings.push_back(params.numerics.spacing);
+  fmt::print("{:>10} {:>9} {:>8} {:>7} {:>14} {:>12} {:>10}\n", "particles", "spacing", "threads",
+             "steps", "p-steps/s", "ns/p-step", "B/particle");
+  for (double dp : spacings) {
+    params.numerics.spacing = dp;
+    for (int th : opt.threads) {
+      omp_set_num_threads(th);
+      sph::Simulation<D> sim(params);
+      for (int k = 0; k < 2; ++k) sim.step();  // warm-up: buffers sized, pages touched
+      std::vector<double> rates;
+      for (int r = 0; r < opt.repeat; ++r) {
+        const auto t0 = Clock::now();
+        for (int k = 0; k < opt.steps; ++k) sim.step();
+        const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+        rates.push_back(static_cast<double>(sim.particles().size()) * opt.steps / s);
+      }
+      const double rate = median<D>(rates);
+      fmt::print("{:>10} {:>9.4g} {:>8} {:>7} {:>14.4g} {:>12.1f} {:>10.0f}\n",
+                 sim.particles().size(), dp, th, opt.steps, rate, 1e9 / rate,
+                 static_cast<double>(sim.bytes()) / static_cast<double>(sim.particles().size()));
+      std::fflush(stdout);
+    }
+  }
+}
+
+}  // namespace
+
+void runCase(const sph::CaseParams& params, const RunOptions& opt) {
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  if (params.dimension == 2) runD<2>(params, opt);
+  else runD<3>(params, opt);
+}
+
+void benchCase(const sph::CaseParams& params, const BenchOptions& opt) {
+  if (params.dimension == 2) benchD<2>(params, opt);
+  else benchD<3>(params, opt);
+}
+
+}  // namespace sphfsi::app

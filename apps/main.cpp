@@ -1,0 +1,97 @@
+// sphfsi: runs a case file end to end.
+//
+//   sphfsi run CASE.toml [--output DIR] [--threads N]
+//   sphfsi check CASE.toml
+//   sphfsi bench CASE.toml [--steps N] [--repeat R] [--threads 1,2] [--spacing DP ...]
+//
+// Exit codes: 0 success, 1 command-line error, 2 bad case file, 3 run failed.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "CaseFile.hpp"
+#include "Run.hpp"
+#include <sph/Error.hpp>
+
+namespace {
+
+sph::CaseParams load(const std::string& path) {
+  sph::CaseParams p = sphfsi::app::loadCase(path);
+  try {
+    sph::validate(p);
+  } catch (const sph::Error& e) {
+    throw sphfsi::app::CaseError(path + ": error: " + e.what());
+  }
+  return p;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"sphfsi: SPH fluid-structure interaction (LS-DYNA weakly compressible SPH fluid)"};
+  app.require_subcommand(1);
+
+  std::string casePath;
+  sphfsi::app::RunOptions runOpt;
+  std::string outDir;
+  auto* run = app.add_subcommand("run", "run a case to its end time");
+  run->add_option("case", casePath, "case file (TOML)")->required();
+  run->add_option("-o,--output", outDir, "output directory (default: output/<case name>)");
+  run->add_option("-t,--threads", runOpt.threads, "OpenMP threads (default: all)")
+      ->check(CLI::Range(1, 1024));
+  run->add_option("--progress", runOpt.progress_seconds, "seconds between progress lines")
+      ->check(CLI::PositiveNumber);
+
+  auto* check = app.add_subcommand("check", "validate a case file without running it");
+  check->add_option("case", casePath, "case file (TOML)")->required();
+
+  sphfsi::app::BenchOptions benchOpt;
+  auto* bench = app.add_subcommand("bench", "time the solver step on a case");
+  bench->add_option("case", casePath, "case file (TOML)")->required();
+  bench->add_option("--steps", benchOpt.steps, "timed steps per repetition")
+      ->check(CLI::Range(1, 1000000));
+  bench->add_option("--repeat", benchOpt.repeat, "repetitions; the median is reported")
+      ->check(CLI::Range(1, 1000));
+  bench->add_option("--threads", benchOpt.threads, "thread counts")->delimiter(',');
+  bench->add_option("--spacing", benchOpt.spacings, "particle spacings to time (default: the case's)")
+      ->delimiter(',');
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+
+  try {
+    const sph::CaseParams params = load(casePath);
+    if (*check) {
+      fmt::print("{}: ok ({}D case '{}', {} fluid block(s), {} wall(s), {} gate(s), {} probe(s))\n",
+                 casePath, params.dimension, params.name, params.fluid_blocks.size(),
+                 params.walls.size(), params.gates.size(), params.probes.size());
+      return 0;
+    }
+    if (*run) {
+      runOpt.output = outDir.empty() ? std::filesystem::path("output") / params.name
+                                     : std::filesystem::path(outDir);
+      sphfsi::app::runCase(params, runOpt);
+      return 0;
+    }
+    sphfsi::app::benchCase(params, benchOpt);
+    return 0;
+  } catch (const sphfsi::app::CaseError& e) {
+    std::fflush(stdout);
+    fmt::print(stderr, "{}\n", e.what());
+    return 2;
+  } catch (const sph::Error& e) {
+    std::fflush(stdout);
+    fmt::print(stderr, "{}: error: {}\n", casePath, e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fflush(stdout);
+    fmt::print(stderr, "{}: internal error: {}\n", casePath, e.what());
+    return 3;
+  }
+}

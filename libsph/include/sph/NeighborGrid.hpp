@@ -1,0 +1,105 @@
+#pragma once
+/// \file NeighborGrid.hpp
+/// Cell-linked list over a fixed domain, with particles kept sorted by cell:
+/// after sort(), the particles of cell c are [cellStart(c), cellStart(c+1)),
+/// and cells are numbered with x fastest so that a row of cells along x is
+/// one contiguous range of particles.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <sph/Params.hpp>
+
+namespace sph {
+
+template <int D>
+class CellGrid {
+public:
+  CellGrid() = default;
+  /// Cells of size >= cell_size covering `domain`.
+  CellGrid(const Box& domain, double cell_size);
+
+  /// Cell of a position, or -1 outside the domain.
+  std::int64_t cellOf(const std::array<double, D>& pos) const;
+
+  /// Counting sort by cell (stable): fills `order` so that the sorted
+  /// particle k is the old particle order[k], and the cell ranges. All
+  /// positions must be inside the domain.
+  void sort(const std::array<std::vector<double>, D>& x, std::vector<std::uint32_t>& order);
+
+  std::int64_t cellCount() const { return ncells_; }
+  const std::array<int, D>& dims() const { return dims_; }
+  double cellSize() const { return cell_; }
+  std::uint32_t cellStart(std::int64_t c) const { return start_[c]; }
+  const std::vector<std::uint32_t>& starts() const { return start_; }
+
+  /// Cell coordinates of a linear cell index.
+  std::array<int, D> coords(std::int64_t c) const;
+  std::int64_t index(const std::array<int, D>& ijk) const;
+
+  /// Calls f(begin, end) for each contiguous particle range of the cells
+  /// within `reach` cells of cell c (rows along x are one range each).
+  template <class F>
+  void forEachStencilRun(std::int64_t c, int reach, F&& f) const {
+    const auto ijk = coords(c);
+    const int xlo = ijk[0] - reach < 0 ? 0 : ijk[0] - reach;
+    const int xhi = ijk[0] + reach >= dims_[0] ? dims_[0] - 1 : ijk[0] + reach;
+    auto run = [&](std::int64_t rowBase) {
+      const std::uint32_t b = start_[rowBase + xlo];
+      const std::uint32_t e = start_[rowBase + xhi + 1];
+      if (e > b) f(b, e);
+    };
+    if constexpr (D == 2) {
+      for (int j = ijk[1] - reach; j <= ijk[1] + reach; ++j)
+        if (j >= 0 && j < dims_[1]) run(std::int64_t(j) * dims_[0]);
+    } else {
+      for (int k = ijk[2] - reach; k <= ijk[2] + reach; ++k) {
+        if (k < 0 || k >= dims_[2]) continue;
+        for (int j = ijk[1] - reach; j <= ijk[1] + reach; ++j)
+          if (j >= 0 && j < dims_[1])
+            run((std::int64_t(k) * dims_[1] + j) * dims_[0]);
+      }
+    }
+  }
+
+  /// Calls f(j) for every particle j in the cells that can hold points
+  /// within `radius` of `pos` (a superset: the caller tests the distance).
+  template <class F>
+  void forEachCandidate(const std::array<double, D>& pos, double radius, F&& f) const {
+    std::array<int, D> lo, hi;
+    for (int d = 0; d < D; ++d) {
+      lo[d] = static_cast<int>((pos[d] - radius - origin_[d]) / cell_);
+      hi[d] = static_cast<int>((pos[d] + radius - origin_[d]) / cell_);
+      lo[d] = lo[d] < 0 ? 0 : lo[d];
+      hi[d] = hi[d] >= dims_[d] ? dims_[d] - 1 : hi[d];
+      if (pos[d] + radius < origin_[d] || lo[d] > hi[d]) return;
+    }
+    std::array<int, D> ijk = lo;
+    auto row = [&]() {
+      ijk[0] = lo[0];
+      const std::int64_t b = index(ijk);
+      for (std::uint32_t j = start_[b]; j < start_[b + hi[0] - lo[0] + 1]; ++j) f(j);
+    };
+    if constexpr (D == 2) {
+      for (ijk[1] = lo[1]; ijk[1] <= hi[1]; ++ijk[1]) row();
+    } else {
+      for (ijk[2] = lo[2]; ijk[2] <= hi[2]; ++ijk[2])
+        for (ijk[1] = lo[1]; ijk[1] <= hi[1]; ++ijk[1]) row();
+    }
+  }
+
+  std::size_t bytes() const {
+    return start_.capacity() * sizeof(std::uint32_t) + cellIds_.capacity() * sizeof(std::uint32_t);
+  }
+
+private:
+  std::array<double, D> origin_{};
+  std::array<int, D> dims_{};
+  double cell_ = 1.0;
+  std::int64_t ncells_ = 0;
+  std::vector<std::uint32_t> start_;    // ncells + 1
+  std::vector<std::uint32_t> cellIds_;  // scratch: cell of each particle
+  std::vector<std::uint32_t> scratchNext_;
+};
+
+}  // namespace sph

@@ -1,0 +1,111 @@
+#pragma once
+/// \file Params.hpp
+/// Parameter structs of a fluid simulation. They are plain aggregates: the
+/// application fills them (from a case file), `validate()` checks them once,
+/// and the library takes them by const reference.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+enum class KernelType { CubicSpline, WendlandC2 };
+
+/// Which of the three ways of fixing the sound speed of eq. (2) was used.
+struct SoundSpeedSpec {
+  std::optional<double> c0;            ///< sound speed [m/s]
+  std::optional<double> k0;            ///< Murnaghan bulk coefficient [Pa]
+  std::optional<double> max_velocity;  ///< expected v_max [m/s]: c0 = 10 v_max
+};
+
+struct FluidParams {
+  double rho0 = 1000.0;     ///< reference density [kg/m^3]
+  double gamma = 7.0;       ///< Murnaghan exponent
+  SoundSpeedSpec sound;     ///< exactly one member set
+  double viscosity = 0.0;   ///< dynamic viscosity [Pa s] (MAT_NULL role)
+  double q1 = 0.1;          ///< quadratic artificial-viscosity coefficient
+  double q2 = 1e-12;        ///< linear artificial-viscosity coefficient (0 is 0)
+};
+
+struct NumericsParams {
+  double spacing = 0.0;            ///< initial particle spacing dp [m]
+  KernelType kernel = KernelType::CubicSpline;
+  double h_factor = 1.3;           ///< smoothing length h = h_factor * dp
+  double cfl = 0.2;                ///< Courant number on sound speed, velocity and force
+  double max_dt = 0.0;             ///< upper bound on dt [s]; 0 = none
+  int shepard_every = 30;          ///< Shepard density filter every N steps; 0 = off
+  double end_time = 0.0;           ///< simulated time [s]
+};
+
+/// A box in D dimensions (the unused z of 2D is ignored).
+struct Box {
+  std::array<double, 3> min{};
+  std::array<double, 3> max{};
+};
+
+struct FluidBlock {
+  Box box;
+  bool hydrostatic = true;  ///< initial density from hydrostatic pressure below the block's top
+};
+
+/// Walls are boundary particles on a lattice of spacing dp.
+struct WallSpec {
+  enum class Shape {
+    Tank,  ///< particles outside `box` (the inner, wetted volume), `layers` thick
+    Block  ///< particles inside `box`, within `layers` of its surface (full if thick)
+  };
+  Shape shape = Shape::Tank;
+  Box box;
+  int layers = 3;
+  bool open_top = true;  ///< Tank only: no lid
+};
+
+struct GateSpec {
+  enum class Motion {
+    Remove,  ///< gone at t = 0 (instantaneous dam break)
+    Lift     ///< moved upward at `speed`
+  };
+  Box box;          ///< filled with wall particles; fluid inside it is not created
+  Motion motion = Motion::Remove;
+  double speed = 0.0;  ///< [m/s] for Lift
+  double start_time = 0.0;  ///< Lift begins at this time [s]
+};
+
+struct ProbeSpec {
+  enum class Type {
+    Pressure,       ///< SPH-interpolated pressure at `position`
+    SurfaceHeight,  ///< free-surface height at horizontal position `position` (x[, y])
+    Front           ///< largest x of connected fluid with height above `min_height`
+  };
+  std::string name;
+  Type type = Type::Pressure;
+  std::array<double, 3> position{};
+  double min_height = 0.0;  ///< Front: ignore fluid below this height
+};
+
+struct OutputParams {
+  double frame_interval = 0.0;  ///< [s]; 0 = only first and last frame
+  double probe_interval = 0.0;  ///< [s]; 0 = every step
+};
+
+/// Everything needed to set up and run one case.
+struct CaseParams {
+  std::string name;
+  int dimension = 2;
+  FluidParams fluid;
+  NumericsParams numerics;
+  std::array<double, 3> gravity{0.0, -9.81, 0.0};
+  std::vector<FluidBlock> fluid_blocks;
+  std::vector<WallSpec> walls;
+  std::vector<GateSpec> gates;
+  std::optional<Box> domain;  ///< particles leaving it are removed; default: bounding box with margin
+  std::vector<ProbeSpec> probes;
+  OutputParams output;
+};
+
+/// Checks ranges and consistency; throws sph::Error naming the parameter.
+void validate(const CaseParams& p);
+
+}  // namespace sph

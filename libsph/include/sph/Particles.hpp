@@ -1,0 +1,76 @@
+#pragma once
+/// \file Particles.hpp
+/// Particle storage as a structure of arrays with named fields.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace sph {
+
+/// What a particle is. Written to output frames as the integer array `kind`.
+enum class Kind : std::int32_t { Fluid = 0, Wall = 1, Structure = 2 };
+
+/// Structure of arrays; every field has size() entries. Walls and gates are
+/// boundary particles (dynamic boundary): they carry density and pressure,
+/// their motion is prescribed.
+template <int D>
+struct Particles {
+  static constexpr int dim = D;
+
+  std::array<std::vector<double>, D> x;  ///< position [m]
+  std::array<std::vector<double>, D> v;  ///< velocity [m/s]
+  std::array<std::vector<double>, D> a;  ///< acceleration [m/s^2] (fluid only)
+  std::vector<double> rho;               ///< density [kg/m^3]
+  std::vector<double> drho;              ///< density rate [kg/m^3/s]
+  std::vector<double> mass;              ///< [kg]
+  std::vector<std::int32_t> kind;        ///< Kind as integer
+  std::vector<std::int32_t> group;       ///< gate index for gate particles, -1 otherwise
+  std::vector<std::int64_t> id;          ///< stable identifier, 0-based at creation
+
+  std::size_t size() const { return rho.size(); }
+
+  /// Appends one particle at rest.
+  void push(const std::array<double, D>& pos, double density, double m, Kind k,
+            std::int32_t grp = -1) {
+    for (int d = 0; d < D; ++d) {
+      x[d].push_back(pos[d]);
+      v[d].push_back(0.0);
+      a[d].push_back(0.0);
+    }
+    rho.push_back(density);
+    drho.push_back(0.0);
+    mass.push_back(m);
+    kind.push_back(static_cast<std::int32_t>(k));
+    group.push_back(grp);
+    id.push_back(static_cast<std::int64_t>(id.size()));
+  }
+
+  bool isFluid(std::size_t i) const { return kind[i] == static_cast<std::int32_t>(Kind::Fluid); }
+
+  /// Applies f(field) to every field (for permutation, compaction, sizing).
+  template <class F>
+  void forEachField(F&& f) {
+    for (int d = 0; d < D; ++d) {
+      f(x[d]);
+      f(v[d]);
+      f(a[d]);
+    }
+    f(rho);
+    f(drho);
+    f(mass);
+    f(kind);
+    f(group);
+    f(id);
+  }
+
+  /// Bytes held by the particle arrays.
+  std::size_t bytes() const {
+    std::size_t b = 0;
+    const_cast<Particles*>(this)->forEachField(
+        [&b](const auto& vec) { b += vec.capacity() * sizeof(vec[0]); });
+    return b;
+  }
+};
+
+}  // namespace sph

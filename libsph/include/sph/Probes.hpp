@@ -1,0 +1,27 @@
+#pragma once
+/// \file Probes.hpp
+/// Time-series probes evaluated on a running simulation.
+#include <vector>
+
+#include <sph/Simulation.hpp>
+
+namespace sph {
+
+/// A fluid particle counts for the surface and front probes only if it is
+/// connected: at least this many other fluid particles lie within 1.5 dp.
+/// Isolated droplets and sprays are so ignored.
+inline constexpr int kConnectedNeighbours = 2;
+
+/// Values of the case's probes, in their order:
+/// - Pressure: Shepard-normalised SPH interpolation of the fluid pressure at
+///   the point, sum_j (m_j/rho_j) p_j W / sum_j (m_j/rho_j) W [Pa]; NaN if no
+///   fluid within 2h.
+/// - SurfaceHeight: top of the highest connected fluid particle (centre +
+///   dp/2) whose horizontal distance to the gauge is below dp/2 in every
+///   horizontal coordinate [m]; NaN if the gauge is dry.
+/// - Front: largest x of a connected fluid particle centred above
+///   min_height, plus dp/2 [m]; NaN if there is none.
+template <int D>
+std::vector<double> evaluateProbes(const Simulation<D>& sim);
+
+}  // namespace sph

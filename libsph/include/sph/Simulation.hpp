@@ -1,0 +1,97 @@
+#pragma once
+/// \file Simulation.hpp
+/// The weakly compressible SPH solver of the LS-DYNA fluid formulation.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <sph/Eos.hpp>
+#include <sph/NeighborGrid.hpp>
+#include <sph/Params.hpp>
+#include <sph/Particles.hpp>
+
+namespace sph {
+
+/// Time-step limits of the last evaluation, each already multiplied by its
+/// safety factor; dt is the smallest (and max_dt if set).
+struct DtLimits {
+  double sound = 0.0;    ///< CFL * h / (c_max + max |mu_ij|)
+  double force = 0.0;    ///< CFL * sqrt(h / |a|_max)
+  double viscous = 0.0;  ///< 0.125 h^2 / nu (infinite without viscosity)
+  double cap = 0.0;      ///< numerics.max_dt (infinite if not set)
+  double dt() const;
+  const char* limiting() const;
+};
+
+/// Global sums for checks and progress.
+struct Diagnostics {
+  std::size_t fluid_particles = 0;
+  double fluid_mass = 0.0;
+  double kinetic_energy = 0.0;  ///< of the fluid [J] (per metre in 2D)
+  double max_speed = 0.0;       ///< of the fluid [m/s]
+  std::size_t lost_fluid = 0;   ///< fluid particles removed for leaving the domain
+};
+
+/// One simulation. Usage: construct from the validated parameters (this
+/// builds the particles), then call step() until time() >= end_time.
+///
+/// Each step is a kick-drift-kick (velocity Verlet) update with one rate
+/// evaluation: v, rho += dt/2 rates; x += dt v; sort; rates at the new
+/// positions; v, rho += dt/2 rates; Shepard filter every N steps.
+///
+/// Results do not depend on the number of OpenMP threads: each particle
+/// sums over its own neighbours in a fixed order (gather form).
+template <int D>
+class Simulation {
+public:
+  explicit Simulation(const CaseParams& params);
+  /// With a given particle set (tests, external set-ups).
+  Simulation(const CaseParams& params, Particles<D> particles);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  void step();
+
+  double time() const { return t_; }
+  std::int64_t steps() const { return nsteps_; }
+  /// The dt the next step will use (computed from the current rates).
+  double nextDt() const { return limits_.dt(); }
+  const DtLimits& dtLimits() const { return limits_; }
+
+  const Particles<D>& particles() const { return pts_; }
+  const CellGrid<D>& grid() const { return grid_; }
+  const Murnaghan& eos() const { return eos_; }
+  const CaseParams& params() const { return params_; }
+  double h() const { return h_; }
+  const Box& domain() const { return domain_; }
+  Diagnostics diagnostics() const;
+  /// Bytes held by particles, grid and per-thread buffers.
+  std::size_t bytes() const;
+
+  /// Applies the Shepard density filter, eqs. (3)-(4), to the fluid now.
+  void applyShepardFilter();
+  /// Recomputes accelerations and density rates for the current state.
+  void computeRates();
+
+private:
+  struct Impl;
+  void init();
+  void sortByCell();
+  void removeOutside();
+  void updateGates();
+
+  CaseParams params_;
+  Murnaghan eos_;
+  double h_ = 0.0;
+  Box domain_;
+  Particles<D> pts_;
+  CellGrid<D> grid_;
+  double t_ = 0.0;
+  std::int64_t nsteps_ = 0;
+  DtLimits limits_;
+  std::size_t lost_fluid_ = 0;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sph

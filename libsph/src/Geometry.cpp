@@ -1,0 +1,165 @@
+#include <sph/Geometry.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <sph/Error.hpp>
+
+namespace sph {
+namespace {
+
+/// Number of lattice sites of spacing dp in [lo, hi].
+long sites(double lo, double hi, double dp) {
+  return std::max(1L, std::lround((hi - lo) / dp));
+}
+
+template <int D>
+bool inside(const Box& b, const std::array<double, D>& p) {
+  for (int d = 0; d < D; ++d)
+    if (p[d] < b.min[d] || p[d] > b.max[d]) return false;
+  return true;
+}
+
+/// Calls f(pos, idx) for every site min + (i + 1/2) dp with i in [lo, hi)
+/// per axis, where lo/hi are site indices relative to the box.
+template <int D, class F>
+void lattice(const Box& b, double dp, const std::array<long, D>& lo,
+             const std::array<long, D>& hi, F&& f) {
+  std::array<long, D> i = lo;
+  while (true) {
+    std::array<double, D> pos;
+    for (int d = 0; d < D; ++d) pos[d] = b.min[d] + (static_cast<double>(i[d]) + 0.5) * dp;
+    f(pos, i);
+    int d = 0;
+    for (; d < D; ++d) {
+      if (++i[d] < hi[d]) break;
+      i[d] = lo[d];
+    }
+    if (d == D) return;
+  }
+}
+
+template <int D>
+std::array<long, D> siteCounts(const Box& b, double dp) {
+  std::array<long, D> n;
+  for (int d = 0; d < D; ++d) n[d] = sites(b.min[d], b.max[d], dp);
+  return n;
+}
+
+/// The outer box of a tank (inner box grown by its wall layers).
+Box tankOuter(const WallSpec& w, double dp, int dim) {
+  Box o = w.box;
+  for (int d = 0; d < dim; ++d) {
+    o.min[d] -= w.layers * dp;
+    o.max[d] += w.layers * dp;
+  }
+  return o;
+}
+
+}  // namespace
+
+template <int D>
+Particles<D> buildParticles(const CaseParams& p, const Murnaghan& eos) {
+  const double dp = p.numerics.spacing;
+  const double vol = D == 2 ? dp * dp : dp * dp * dp;
+  const double mass = eos.rho0 * vol;
+  const double g = std::abs(p.gravity[D - 1]);
+  if (p.fluid_blocks.empty()) throw Error("the case needs at least one fluid_block");
+  Particles<D> P;
+
+  // Is a fluid site taken by a wall or gate?
+  auto blocked = [&](const std::array<double, D>& pos) {
+    for (const auto& w : p.walls) {
+      if (w.shape == WallSpec::Shape::Block) {
+        if (inside<D>(w.box, pos)) return true;
+      } else if (inside<D>(tankOuter(w, dp, D), pos) && !inside<D>(w.box, pos)) {
+        return true;
+      }
+    }
+    for (const auto& gt : p.gates)
+      if (inside<D>(gt.box, pos)) return true;
+    return false;
+  };
+
+  for (const auto& fb : p.fluid_blocks) {
+    const double top = fb.box.max[D - 1];
+    std::array<long, D> lo{}, hi = siteCounts<D>(fb.box, dp);
+    lattice<D>(fb.box, dp, lo, hi, [&](const std::array<double, D>& pos, const auto&) {
+      if (blocked(pos)) return;
+      const double rho = fb.hydrostatic ? eos.density(eos.rho0 * g * (top - pos[D - 1])) : eos.rho0;
+      P.push(pos, rho, mass, Kind::Fluid);
+    });
+  }
+  const std::size_t nfluid = P.size();
+  if (nfluid == 0) throw Error("fluid_block: the blocks hold no fluid particle (all inside walls?)");
+
+  // Wall density: hydrostatic below the highest fluid top whose block lies
+  // over the particle (within the kernel support), never below rho0.
+  const double reach = 2.0 * p.numerics.h_factor * dp;
+  auto wallDensity = [&](const std::array<double, D>& pos) {
+    double top = -std::numeric_limits<double>::infinity();
+    for (const auto& fb : p.fluid_blocks) {
+      bool over = true;
+      for (int d = 0; d < D - 1; ++d)
+        over = over && pos[d] >= fb.box.min[d] - reach && pos[d] <= fb.box.max[d] + reach;
+      if (over) top = std::max(top, fb.box.max[D - 1]);
+    }
+    if (!(top > pos[D - 1])) return eos.rho0;
+    return std::max(eos.rho0, eos.density(eos.rho0 * g * (top - pos[D - 1])));
+  };
+
+  for (const auto& w : p.walls) {
+    const auto n = siteCounts<D>(w.box, dp);
+    const long L = w.layers;
+    if (w.shape == WallSpec::Shape::Tank) {
+      std::array<long, D> lo, hi;
+      for (int d = 0; d < D; ++d) {
+        lo[d] = -L;
+        hi[d] = n[d] + L;
+      }
+      if (w.open_top) hi[D - 1] = n[D - 1];
+      lattice<D>(w.box, dp, lo, hi, [&](const std::array<double, D>& pos, const auto& i) {
+        bool out = false;
+        for (int d = 0; d < D; ++d) out = out || i[d] < 0 || i[d] >= n[d];
+        if (out) P.push(pos, wallDensity(pos), mass, Kind::Wall);
+      });
+    } else {
+      std::array<long, D> lo{};
+      lattice<D>(w.box, dp, lo, n, [&](const std::array<double, D>& pos, const auto& i) {
+        bool shell = false;
+        for (int d = 0; d < D; ++d) shell = shell || i[d] < L || i[d] >= n[d] - L;
+        if (shell) P.push(pos, wallDensity(pos), mass, Kind::Wall);
+      });
+    }
+  }
+  for (std::size_t k = 0; k < p.gates.size(); ++k) {
+    const auto& gt = p.gates[k];
+    if (gt.motion == GateSpec::Motion::Remove) continue;  // gone at t = 0
+    std::array<long, D> lo{};
+    lattice<D>(gt.box, dp, lo, siteCounts<D>(gt.box, dp),
+               [&](const std::array<double, D>& pos, const auto&) {
+                 P.push(pos, wallDensity(pos), mass, Kind::Wall, static_cast<std::int32_t>(k));
+               });
+  }
+  return P;
+}
+
+template <int D>
+Box defaultDomain(const Particles<D>& P, double h) {
+  Box b;
+  for (int d = 0; d < D; ++d) {
+    const auto [mn, mx] = std::minmax_element(P.x[d].begin(), P.x[d].end());
+    b.min[d] = *mn - 2.0 * h;
+    b.max[d] = *mx + 2.0 * h;
+  }
+  b.max[D - 1] += b.max[D - 1] - b.min[D - 1];
+  return b;
+}
+
+template Particles<2> buildParticles<2>(const CaseParams&, const Murnaghan&);
+template Particles<3> buildParticles<3>(const CaseParams&, const Murnaghan&);
+template Box defaultDomain<2>(const Particles<2>&, double);
+template Box defaultDomain<3>(const Particles<3>&, double);
+
+}  // namespace sph

@@ -1,0 +1,115 @@
+#include <sph/Probes.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include <sph/Kernel.hpp>
+
+namespace sph {
+namespace {
+
+template <int D>
+std::array<double, D> positionOf(const Particles<D>& P, std::size_t i) {
+  std::array<double, D> p;
+  for (int d = 0; d < D; ++d) p[d] = P.x[d][i];
+  return p;
+}
+
+template <int D>
+bool connected(const Simulation<D>& sim, std::size_t i) {
+  const auto& P = sim.particles();
+  const double dp = sim.params().numerics.spacing;
+  const double r2max = 2.25 * dp * dp;
+  const auto pi = positionOf<D>(P, i);
+  int count = 0;
+  sim.grid().forEachCandidate(pi, 1.5 * dp, [&](std::uint32_t j) {
+    if (j == i || !P.isFluid(j)) return;
+    double r2 = 0.0;
+    for (int d = 0; d < D; ++d) r2 += (P.x[d][j] - pi[d]) * (P.x[d][j] - pi[d]);
+    if (r2 < r2max) ++count;
+  });
+  return count >= kConnectedNeighbours;
+}
+
+/// Among fluid particles accepted by `select`, the connected one with the
+/// largest key; returns its key or NaN.
+template <int D, class Select, class Key>
+double topConnected(const Simulation<D>& sim, Select select, Key key) {
+  const auto& P = sim.particles();
+  std::vector<std::uint32_t> cand;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.isFluid(i) && select(i)) cand.push_back(static_cast<std::uint32_t>(i));
+  // Largest key first; ties broken by id so the result is reproducible.
+  std::sort(cand.begin(), cand.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const double ka = key(a), kb = key(b);
+    return ka != kb ? ka > kb : P.id[a] < P.id[b];
+  });
+  for (std::uint32_t i : cand)
+    if (connected<D>(sim, i)) return key(i);
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+template <int D>
+double pressureAt(const Simulation<D>& sim, const std::array<double, D>& x) {
+  const auto& P = sim.particles();
+  const double h = sim.h();
+  const double supp2 = 4.0 * h * h;
+  double num = 0.0, den = 0.0;
+  auto accumulate = [&](const auto& kern) {
+    sim.grid().forEachCandidate(x, 2.0 * h, [&](std::uint32_t j) {
+      if (!P.isFluid(j)) return;
+      double r2 = 0.0;
+      for (int d = 0; d < D; ++d) r2 += (P.x[d][j] - x[d]) * (P.x[d][j] - x[d]);
+      if (r2 >= supp2) return;
+      const double w = kern.W(std::sqrt(r2)) * P.mass[j] / P.rho[j];
+      num += w * sim.eos().pressure(P.rho[j]);
+      den += w;
+    });
+  };
+  if (sim.params().numerics.kernel == KernelType::CubicSpline) accumulate(CubicSpline<D>(h));
+  else accumulate(WendlandC2<D>(h));
+  return den > 0.0 ? num / den : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+template <int D>
+std::vector<double> evaluateProbes(const Simulation<D>& sim) {
+  const auto& P = sim.particles();
+  const double dp = sim.params().numerics.spacing;
+  std::vector<double> out;
+  for (const auto& pr : sim.params().probes) {
+    switch (pr.type) {
+      case ProbeSpec::Type::Pressure: {
+        std::array<double, D> x;
+        for (int d = 0; d < D; ++d) x[d] = pr.position[d];
+        out.push_back(pressureAt<D>(sim, x));
+        break;
+      }
+      case ProbeSpec::Type::SurfaceHeight: {
+        auto select = [&](std::size_t i) {
+          for (int d = 0; d < D - 1; ++d)
+            if (std::abs(P.x[d][i] - pr.position[d]) >= 0.5 * dp) return false;
+          return true;
+        };
+        auto key = [&](std::size_t i) { return P.x[D - 1][i]; };
+        out.push_back(topConnected<D>(sim, select, key) + 0.5 * dp);
+        break;
+      }
+      case ProbeSpec::Type::Front: {
+        auto select = [&](std::size_t i) { return P.x[D - 1][i] > pr.min_height; };
+        auto key = [&](std::size_t i) { return P.x[0][i]; };
+        out.push_back(topConnected<D>(sim, select, key) + 0.5 * dp);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+template std::vector<double> evaluateProbes<2>(const Simulation<2>&);
+template std::vector<double> evaluateProbes<3>(const Simulation<3>&);
+
+}  // namespace sph

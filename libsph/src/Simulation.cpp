@@ -1,0 +1,484 @@
+#include <sph/Simulation.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <omp.h>
+
+#include <sph/Error.hpp>
+#include <sph/Geometry.hpp>
+#include <sph/Kernel.hpp>
+#include <sph/Viscosity.hpp>
+
+namespace sph {
+
+double DtLimits::dt() const { return std::min({sound, force, viscous, cap}); }
+
+const char* DtLimits::limiting() const {
+  const double m = dt();
+  if (m == sound) return "sound speed (CFL)";
+  if (m == force) return "force";
+  if (m == viscous) return "viscosity";
+  return "max_dt";
+}
+
+namespace {
+
+constexpr int kSimdPad = 8;      // buffers are padded to a multiple of this
+constexpr int kReach = 2;        // cells of size h: 2h is two cells away
+constexpr double kFar = 1e30;    // position of padding entries: never a neighbour
+
+/// Neighbour data of one target cell's stencil, copied once into contiguous
+/// arrays so that each target particle runs one long vectorised loop.
+template <int D>
+struct NeighborBuffer {
+  std::array<std::vector<double>, D> x, v;
+  std::vector<double> rho, prho2, c, m, fluid;
+  std::size_t n = 0;
+
+  void ensure(std::size_t cap) {
+    if (rho.size() >= cap) return;
+    cap = cap + cap / 2 + kSimdPad;
+    for (int d = 0; d < D; ++d) {
+      x[d].resize(cap);
+      v[d].resize(cap);
+    }
+    for (auto* f : {&rho, &prho2, &c, &m, &fluid}) f->resize(cap);
+  }
+  std::size_t bytes() const { return (2 * D + 5) * rho.capacity() * sizeof(double); }
+};
+
+/// Constants of the pair loops.
+struct PairConsts {
+  double h, eta2, supp2, q1, q2, visc2;  // visc2 = 2 x dynamic viscosity
+};
+
+template <int D>
+void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t cell,
+                const Particles<D>& P, const std::vector<double>& prho2,
+                const std::vector<double>& c) {
+  std::size_t total = 0;
+  grid.forEachStencilRun(cell, kReach, [&](std::uint32_t b, std::uint32_t e) { total += e - b; });
+  B.ensure(total + kSimdPad);
+  std::size_t n = 0;
+  grid.forEachStencilRun(cell, kReach, [&](std::uint32_t b, std::uint32_t e) {
+    const std::size_t len = e - b;
+    for (int d = 0; d < D; ++d) {
+      std::copy_n(P.x[d].data() + b, len, B.x[d].data() + n);
+      std::copy_n(P.v[d].data() + b, len, B.v[d].data() + n);
+    }
+    std::copy_n(P.rho.data() + b, len, B.rho.data() + n);
+    std::copy_n(prho2.data() + b, len, B.prho2.data() + n);
+    std::copy_n(c.data() + b, len, B.c.data() + n);
+    std::copy_n(P.mass.data() + b, len, B.m.data() + n);
+    for (std::size_t k = 0; k < len; ++k)
+      B.fluid[n + k] = P.kind[b + k] == static_cast<std::int32_t>(Kind::Fluid) ? 1.0 : 0.0;
+    n += len;
+  });
+  const std::size_t padded = (n + kSimdPad - 1) / kSimdPad * kSimdPad;
+  for (std::size_t k = n; k < padded; ++k) {
+    for (int d = 0; d < D; ++d) {
+      B.x[d][k] = kFar;
+      B.v[d][k] = 0.0;
+    }
+    B.rho[k] = 1.0;
+    B.prho2[k] = 0.0;
+    B.c[k] = 0.0;
+    B.m[k] = 0.0;
+    B.fluid[k] = 0.0;
+  }
+  B.n = padded;
+}
+
+/// Momentum (5) with artificial viscosity (6)-(7), laminar viscosity
+/// (Morris et al. 1997) and continuity for one fluid particle i over the
+/// buffer. Returns the max |mu_ij| for the time-step limit.
+template <int D, class K>
+double fluidRates(const K& kern, const PairConsts& pc, const NeighborBuffer<D>& B,
+                  const double* xi, const double* vi, double rhoi, double prho2i, double ci,
+                  double* acc, double& drho) {
+  const double* bx = B.x[0].data();
+  const double* by = B.x[1].data();
+  const double* bz = D == 3 ? B.x[2].data() : nullptr;
+  const double* bvx = B.v[0].data();
+  const double* bvy = B.v[1].data();
+  const double* bvz = D == 3 ? B.v[2].data() : nullptr;
+  const double* brho = B.rho.data();
+  const double* bp = B.prho2.data();
+  const double* bc = B.c.data();
+  const double* bm = B.m.data();
+  const double x0 = xi[0], x1 = xi[1], x2 = D == 3 ? xi[2] : 0.0;
+  const double v0 = vi[0], v1 = vi[1], v2 = D == 3 ? vi[2] : 0.0;
+  const double visc_i = pc.visc2 / rhoi;
+  double ax = 0.0, ay = 0.0, az = 0.0, dr = 0.0, mm = 0.0;
+  const std::size_t n = B.n;
+#pragma omp simd reduction(+ : ax, ay, az, dr) reduction(max : mm)
+  for (std::size_t j = 0; j < n; ++j) {
+    const double dx = x0 - bx[j];
+    const double dy = x1 - by[j];
+    const double dz = D == 3 ? x2 - bz[j] : 0.0;
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double r = std::sqrt(r2);
+    const double F = r2 < pc.supp2 ? kern.F(r) : 0.0;
+    const double ux = v0 - bvx[j];
+    const double uy = v1 - bvy[j];
+    const double uz = D == 3 ? v2 - bvz[j] : 0.0;
+    const double vdx = ux * dx + uy * dy + uz * dz;
+    const double inv = 1.0 / (r2 + pc.eta2);
+    const double mu = avMu(pc.h, vdx, r2);
+    const double pi = avPi(pc.q1, pc.q2, mu, vdx, 0.5 * (ci + bc[j]), 0.5 * (rhoi + brho[j]));
+    const double mF = bm[j] * F;
+    const double s = mF * (prho2i + bp[j] + pi);
+    const double lam = mF * visc_i / brho[j] * r2 * inv;
+    dr += mF * vdx;
+    ax += lam * ux - s * dx;
+    ay += lam * uy - s * dy;
+    az += lam * uz - s * dz;
+    const double amu = F != 0.0 ? std::abs(mu) : 0.0;
+    mm = amu > mm ? amu : mm;
+  }
+  acc[0] = ax;
+  acc[1] = ay;
+  if constexpr (D == 3) acc[2] = az;
+  drho = dr;
+  return mm;
+}
+
+/// Continuity for a boundary particle: from fluid neighbours only.
+template <int D, class K>
+double wallDensityRate(const K& kern, const PairConsts& pc, const NeighborBuffer<D>& B,
+                       const double* xi, const double* vi) {
+  const double* bx = B.x[0].data();
+  const double* by = B.x[1].data();
+  const double* bz = D == 3 ? B.x[2].data() : nullptr;
+  const double* bvx = B.v[0].data();
+  const double* bvy = B.v[1].data();
+  const double* bvz = D == 3 ? B.v[2].data() : nullptr;
+  const double* bm = B.m.data();
+  const double* bf = B.fluid.data();
+  const double x0 = xi[0], x1 = xi[1], x2 = D == 3 ? xi[2] : 0.0;
+  const double v0 = vi[0], v1 = vi[1], v2 = D == 3 ? vi[2] : 0.0;
+  double dr = 0.0;
+  const std::size_t n = B.n;
+#pragma omp simd reduction(+ : dr)
+  for (std::size_t j = 0; j < n; ++j) {
+    const double dx = x0 - bx[j];
+    const double dy = x1 - by[j];
+    const double dz = D == 3 ? x2 - bz[j] : 0.0;
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double r = std::sqrt(r2);
+    const double F = r2 < pc.supp2 ? kern.F(r) : 0.0;
+    const double vdx = (v0 - bvx[j]) * dx + (v1 - bvy[j]) * dy +
+                       (D == 3 ? (v2 - bvz[j]) * dz : 0.0);
+    dr += bm[j] * bf[j] * F * vdx;
+  }
+  return dr;
+}
+
+/// Shepard filter, eqs. (3)-(4): rho_i = sum m_j W_ij / sum (m_j / rho_j) W_ij.
+template <int D, class K>
+double shepardDensity(const K& kern, const PairConsts& pc, const NeighborBuffer<D>& B,
+                      const double* xi) {
+  const double* bx = B.x[0].data();
+  const double* by = B.x[1].data();
+  const double* bz = D == 3 ? B.x[2].data() : nullptr;
+  const double* bm = B.m.data();
+  const double* brho = B.rho.data();
+  const double x0 = xi[0], x1 = xi[1], x2 = D == 3 ? xi[2] : 0.0;
+  double num = 0.0, den = 0.0;
+  const std::size_t n = B.n;
+#pragma omp simd reduction(+ : num, den)
+  for (std::size_t j = 0; j < n; ++j) {
+    const double dx = x0 - bx[j];
+    const double dy = x1 - by[j];
+    const double dz = D == 3 ? x2 - bz[j] : 0.0;
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double w = r2 < pc.supp2 ? kern.W(std::sqrt(r2)) : 0.0;
+    num += bm[j] * w;
+    den += bm[j] / brho[j] * w;
+  }
+  return num / den;
+}
+
+}  // namespace
+
+template <int D>
+struct Simulation<D>::Impl {
+  std::vector<NeighborBuffer<D>> buffers;  // one per thread
+  std::vector<double> p, prho2, c;         // per particle, from the EOS
+  std::vector<double> scratch;             // Shepard output, permutation
+  std::vector<std::int64_t> scratch64;
+  std::vector<std::int32_t> scratch32;
+  std::vector<std::uint32_t> order;
+
+  PairConsts consts(const CaseParams& prm, double h) const {
+    return {h, 0.01 * h * h, 4.0 * h * h, prm.fluid.q1, prm.fluid.q2, 2.0 * prm.fluid.viscosity};
+  }
+  NeighborBuffer<D>& buffer() { return buffers[static_cast<std::size_t>(omp_get_thread_num())]; }
+};
+
+template <int D>
+Simulation<D>::Simulation(const CaseParams& params)
+    : params_(params), eos_(makeEos(params.fluid)) {
+  validate(params_);
+  pts_ = buildParticles<D>(params_, eos_);
+  init();
+}
+
+template <int D>
+Simulation<D>::Simulation(const CaseParams& params, Particles<D> particles)
+    : params_(params), eos_(makeEos(params.fluid)), pts_(std::move(particles)) {
+  validate(params_);
+  init();
+}
+
+template <int D>
+Simulation<D>::~Simulation() = default;
+
+template <int D>
+void Simulation<D>::init() {
+  if (params_.dimension != D) throw Error("simulation: case dimension does not match the solver");
+  impl_ = std::make_unique<Impl>();
+  impl_->buffers.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  h_ = params_.numerics.h_factor * params_.numerics.spacing;
+  domain_ = params_.domain ? *params_.domain : defaultDomain<D>(pts_, h_);
+  if (pts_.size() == 0) throw Error("simulation: the case creates no particles");
+  grid_ = CellGrid<D>(domain_, h_);
+  for (std::size_t i = 0; i < pts_.size(); ++i) {
+    std::array<double, D> pos;
+    for (int d = 0; d < D; ++d) pos[d] = pts_.x[d][i];
+    if (grid_.cellOf(pos) < 0)
+      throw Error("domain: a particle starts outside [domain]; enlarge it to hold every block, "
+                  "wall and gate");
+  }
+  updateGates();
+  sortByCell();
+  computeRates();
+}
+
+template <int D>
+void Simulation<D>::updateGates() {
+  for (std::size_t i = 0; i < pts_.size(); ++i) {
+    const std::int32_t g = pts_.group[i];
+    if (g < 0) continue;
+    const GateSpec& gate = params_.gates[static_cast<std::size_t>(g)];
+    const bool moving = gate.motion == GateSpec::Motion::Lift && t_ >= gate.start_time;
+    pts_.v[D - 1][i] = moving ? gate.speed : 0.0;
+  }
+}
+
+template <int D>
+void Simulation<D>::removeOutside() {
+  const std::size_t n = pts_.size();
+  std::size_t keep = 0;
+  std::vector<std::uint32_t>& order = impl_->order;
+  order.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    std::array<double, D> pos;
+    for (int d = 0; d < D; ++d) pos[d] = pts_.x[d][i];
+    if (grid_.cellOf(pos) >= 0) {
+      order.push_back(static_cast<std::uint32_t>(i));
+      ++keep;
+    } else if (pts_.isFluid(i)) {
+      ++lost_fluid_;
+    }
+  }
+  if (keep == n) return;
+  pts_.forEachField([&](auto& f) {
+    for (std::size_t k = 0; k < keep; ++k) f[k] = f[order[k]];  // order[k] >= k: in place
+    f.resize(keep);
+  });
+}
+
+template <int D>
+void Simulation<D>::sortByCell() {
+  std::vector<std::uint32_t>& order = impl_->order;
+  grid_.sort(pts_.x, order);
+  const std::size_t n = pts_.size();
+  auto permute = [&](auto& f, auto& tmp) {
+    tmp.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) tmp[k] = f[order[k]];
+    f.swap(tmp);
+  };
+  pts_.forEachField([&](auto& f) {
+    using T = typename std::decay_t<decltype(f)>::value_type;
+    if constexpr (std::is_same_v<T, double>) permute(f, impl_->scratch);
+    else if constexpr (std::is_same_v<T, std::int64_t>) permute(f, impl_->scratch64);
+    else permute(f, impl_->scratch32);
+  });
+}
+
+namespace {
+template <int D, class Fn>
+void dispatchKernel(KernelType t, double h, Fn&& fn) {
+  if (t == KernelType::CubicSpline) fn(CubicSpline<D>(h));
+  else fn(WendlandC2<D>(h));
+}
+}  // namespace
+
+template <int D>
+void Simulation<D>::computeRates() {
+  Impl& I = *impl_;
+  const std::size_t n = pts_.size();
+  I.p.resize(n);
+  I.prho2.resize(n);
+  I.c.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double rho = pts_.rho[i];
+    I.p[i] = eos_.pressure(rho);
+    I.prho2[i] = I.p[i] / (rho * rho);
+    I.c[i] = eos_.soundSpeed(rho);
+  }
+  const PairConsts pc = I.consts(params_, h_);
+  const auto& g = params_.gravity;
+  double cmax = 0.0, mumax = 0.0, amax2 = 0.0;
+  dispatchKernel<D>(params_.numerics.kernel, h_, [&](const auto& kern) {
+    const std::int64_t ncells = grid_.cellCount();
+#pragma omp parallel reduction(max : cmax, mumax, amax2)
+    {
+      NeighborBuffer<D>& B = I.buffer();
+#pragma omp for schedule(dynamic, 64)
+      for (std::int64_t cell = 0; cell < ncells; ++cell) {
+        const std::uint32_t b = grid_.cellStart(cell), e = grid_.cellStart(cell + 1);
+        if (b == e) continue;
+        fillBuffer(B, grid_, cell, pts_, I.prho2, I.c);
+        for (std::uint32_t i = b; i < e; ++i) {
+          double xi[D], vi[D];
+          for (int d = 0; d < D; ++d) {
+            xi[d] = pts_.x[d][i];
+            vi[d] = pts_.v[d][i];
+          }
+          cmax = std::max(cmax, I.c[i]);
+          if (pts_.isFluid(i)) {
+            double acc[D], dr;
+            const double mu =
+                fluidRates<D>(kern, pc, B, xi, vi, pts_.rho[i], I.prho2[i], I.c[i], acc, dr);
+            double a2 = 0.0;
+            for (int d = 0; d < D; ++d) {
+              acc[d] += g[d];
+              pts_.a[d][i] = acc[d];
+              a2 += acc[d] * acc[d];
+            }
+            pts_.drho[i] = dr;
+            mumax = std::max(mumax, mu);
+            amax2 = std::max(amax2, a2);
+          } else {
+            pts_.drho[i] = wallDensityRate<D>(kern, pc, B, xi, vi);
+          }
+        }
+      }
+    }
+  });
+  const double cfl = params_.numerics.cfl;
+  const double inf = std::numeric_limits<double>::infinity();
+  limits_.sound = cfl * h_ / (cmax + mumax);
+  limits_.force = amax2 > 0.0 ? cfl * std::sqrt(h_ / std::sqrt(amax2)) : inf;
+  const double nu = params_.fluid.viscosity / params_.fluid.rho0;
+  limits_.viscous = nu > 0.0 ? 0.125 * h_ * h_ / nu : inf;
+  limits_.cap = params_.numerics.max_dt > 0.0 ? params_.numerics.max_dt : inf;
+}
+
+template <int D>
+void Simulation<D>::applyShepardFilter() {
+  Impl& I = *impl_;
+  I.scratch.assign(pts_.rho.begin(), pts_.rho.end());
+  const PairConsts pc = I.consts(params_, h_);
+  dispatchKernel<D>(params_.numerics.kernel, h_, [&](const auto& kern) {
+    const std::int64_t ncells = grid_.cellCount();
+#pragma omp parallel
+    {
+      NeighborBuffer<D>& B = I.buffer();
+#pragma omp for schedule(dynamic, 64)
+      for (std::int64_t cell = 0; cell < ncells; ++cell) {
+        const std::uint32_t b = grid_.cellStart(cell), e = grid_.cellStart(cell + 1);
+        bool anyFluid = false;
+        for (std::uint32_t i = b; i < e && !anyFluid; ++i) anyFluid = pts_.isFluid(i);
+        if (!anyFluid) continue;
+        fillBuffer(B, grid_, cell, pts_, I.prho2, I.c);
+        for (std::uint32_t i = b; i < e; ++i) {
+          if (!pts_.isFluid(i)) continue;
+          double xi[D];
+          for (int d = 0; d < D; ++d) xi[d] = pts_.x[d][i];
+          I.scratch[i] = shepardDensity<D>(kern, pc, B, xi);
+        }
+      }
+    }
+  });
+  pts_.rho.swap(I.scratch);
+}
+
+template <int D>
+void Simulation<D>::step() {
+  const double dt = limits_.dt();
+  const double half = 0.5 * dt;
+  const double rho0 = eos_.rho0;
+  const std::size_t n = pts_.size();
+  updateGates();
+  // Kick and drift.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (pts_.isFluid(i)) {
+      for (int d = 0; d < D; ++d) {
+        pts_.v[d][i] += half * pts_.a[d][i];
+        pts_.x[d][i] += dt * pts_.v[d][i];
+      }
+      pts_.rho[i] += half * pts_.drho[i];
+    } else {
+      for (int d = 0; d < D; ++d) pts_.x[d][i] += dt * pts_.v[d][i];
+      pts_.rho[i] = std::max(rho0, pts_.rho[i] + half * pts_.drho[i]);
+    }
+  }
+  t_ += dt;
+  ++nsteps_;
+  removeOutside();
+  sortByCell();
+  computeRates();
+  // Second kick with the new rates.
+  const std::size_t m = pts_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < m; ++i) {
+    if (pts_.isFluid(i)) {
+      for (int d = 0; d < D; ++d) pts_.v[d][i] += half * pts_.a[d][i];
+      pts_.rho[i] += half * pts_.drho[i];
+    } else {
+      pts_.rho[i] = std::max(rho0, pts_.rho[i] + half * pts_.drho[i]);
+    }
+  }
+  const int every = params_.numerics.shepard_every;
+  if (every > 0 && nsteps_ % every == 0) applyShepardFilter();
+}
+
+template <int D>
+Diagnostics Simulation<D>::diagnostics() const {
+  Diagnostics dg;
+  for (std::size_t i = 0; i < pts_.size(); ++i) {
+    if (!pts_.isFluid(i)) continue;
+    ++dg.fluid_particles;
+    dg.fluid_mass += pts_.mass[i];
+    double v2 = 0.0;
+    for (int d = 0; d < D; ++d) v2 += pts_.v[d][i] * pts_.v[d][i];
+    dg.kinetic_energy += 0.5 * pts_.mass[i] * v2;
+    dg.max_speed = std::max(dg.max_speed, std::sqrt(v2));
+  }
+  dg.lost_fluid = lost_fluid_;
+  return dg;
+}
+
+template <int D>
+std::size_t Simulation<D>::bytes() const {
+  std::size_t b = pts_.bytes() + grid_.bytes();
+  const Impl& I = *impl_;
+  for (const auto& B : I.buffers) b += B.bytes();
+  b += (I.p.capacity() + I.prho2.capacity() + I.c.capacity() + I.scratch.capacity()) *
+       sizeof(double);
+  b += I.scratch64.capacity() * 8 + I.scratch32.capacity() * 4 + I.order.capacity() * 4;
+  return b;
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace sph

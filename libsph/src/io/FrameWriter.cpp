@@ -1,0 +1,107 @@
+#include <sph/io/FrameWriter.hpp>
+
+#include <fstream>
+
+#include <fmt/format.h>
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <sph/Error.hpp>
+
+namespace sph::io {
+
+namespace fs = std::filesystem;
+
+FrameWriter::FrameWriter(fs::path dir, std::string base) : dir_(std::move(dir)), base_(std::move(base)) {
+  std::error_code ec;
+  fs::create_directories(dir_ / "frames", ec);
+  if (ec) throw Error("cannot create " + (dir_ / "frames").string() + ": " + ec.message());
+}
+
+template <int D>
+void FrameWriter::write(const Simulation<D>& sim) {
+  const auto& P = sim.particles();
+  const auto n = static_cast<vtkIdType>(P.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkDoubleArray> vel, pres, dens;
+  vel->SetName("velocity");
+  vel->SetNumberOfComponents(3);
+  vel->SetNumberOfTuples(n);
+  pres->SetName("pressure");
+  pres->SetNumberOfTuples(n);
+  dens->SetName("density");
+  dens->SetNumberOfTuples(n);
+  vtkNew<vtkIntArray> kind;
+  kind->SetName("kind");
+  kind->SetNumberOfTuples(n);
+  vtkNew<vtkTypeInt64Array> ids;
+  ids->SetName("id");
+  ids->SetNumberOfTuples(n);
+  vtkNew<vtkCellArray> verts;
+  verts->AllocateExact(n, n);
+  for (vtkIdType i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    double x[3] = {0, 0, 0}, v[3] = {0, 0, 0};
+    for (int d = 0; d < D; ++d) {
+      x[d] = P.x[d][k];
+      v[d] = P.v[d][k];
+    }
+    points->SetPoint(i, x);
+    vel->SetTuple(i, v);
+    pres->SetValue(i, sim.eos().pressure(P.rho[k]));
+    dens->SetValue(i, P.rho[k]);
+    kind->SetValue(i, P.kind[k]);
+    ids->SetValue(i, P.id[k]);
+    verts->InsertNextCell(1, &i);
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(points);
+  poly->SetVerts(verts);
+  poly->GetPointData()->AddArray(vel);
+  poly->GetPointData()->AddArray(pres);
+  poly->GetPointData()->AddArray(dens);
+  poly->GetPointData()->AddArray(kind);
+  poly->GetPointData()->AddArray(ids);
+
+  const std::string rel = fmt::format("frames/{}_{:06d}.vtp", base_, entries_.size());
+  vtkNew<vtkXMLPolyDataWriter> w;
+  w->SetFileName((dir_ / rel).string().c_str());
+  w->SetInputData(poly);
+  w->SetDataModeToAppended();
+  w->SetCompressorTypeToZLib();
+  if (w->Write() != 1) throw Error("cannot write frame " + (dir_ / rel).string());
+  entries_.emplace_back(sim.time(), rel);
+  writeCollection();
+}
+
+void FrameWriter::writeCollection() const {
+  const fs::path final = collectionPath();
+  const fs::path tmp = final.string() + ".tmp";
+  {
+    std::ofstream o(tmp);
+    if (!o) throw Error("cannot write " + tmp.string());
+    o << "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+         "  <Collection>\n";
+    for (const auto& [t, file] : entries_)
+      o << fmt::format("    <DataSet timestep=\"{:.9g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t,
+                       file);
+    o << "  </Collection>\n</VTKFile>\n";
+    if (!o) throw Error("error writing " + tmp.string());
+  }
+  fs::rename(tmp, final);
+}
+
+template void FrameWriter::write<2>(const Simulation<2>&);
+template void FrameWriter::write<3>(const Simulation<3>&);
+
+}  // namespace sph::io

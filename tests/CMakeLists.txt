@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests: one executable, labelled "unit".
+add_executable(sph_unit_tests
+  unit/test_kernel.cpp
+  unit/test_eos.cpp
+  unit/test_viscosity.cpp
+  unit/test_neighbors.cpp
+  unit/test_shepard.cpp
+  unit/test_momentum.cpp
+  unit/test_casefile.cpp)
+target_link_libraries(sph_unit_tests PRIVATE sphfsi_options sph::sph sphfsi_case GTest::gtest_main)
+target_compile_definitions(sph_unit_tests PRIVATE
+  SPHFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(sph_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(integration)
+add_subdirectory(validation)

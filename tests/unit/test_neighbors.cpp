@@ -1,0 +1,89 @@
+// The cell-linked list against brute force on random particles.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include <sph/NeighborGrid.hpp>
+
+namespace {
+
+template <int D>
+void compareWithBruteForce(unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::size_t n = 1500;
+  const double h = 0.04;
+  std::array<std::vector<double>, D> x;
+  for (int d = 0; d < D; ++d) {
+    x[d].resize(n);
+    for (auto& v : x[d]) v = u(rng);
+  }
+  sph::Box dom;
+  for (int d = 0; d < D; ++d) {
+    dom.min[d] = 0.0;
+    dom.max[d] = 1.0;
+  }
+  sph::CellGrid<D> grid(dom, h);
+  std::vector<std::uint32_t> order;
+  grid.sort(x, order);
+  // Apply the permutation as the solver does.
+  std::array<std::vector<double>, D> s;
+  for (int d = 0; d < D; ++d) {
+    s[d].resize(n);
+    for (std::size_t k = 0; k < n; ++k) s[d][k] = x[d][order[k]];
+  }
+  // order is a permutation, and particles are grouped by cell in cell order.
+  std::vector<std::uint32_t> sorted(order);
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(sorted[k], k);
+  for (std::int64_t c = 0; c < grid.cellCount(); ++c)
+    for (std::uint32_t i = grid.cellStart(c); i < grid.cellStart(c + 1); ++i) {
+      std::array<double, D> p;
+      for (int d = 0; d < D; ++d) p[d] = s[d][i];
+      ASSERT_EQ(grid.cellOf(p), c);
+    }
+
+  const double r2max = 4.0 * h * h;
+  auto dist2 = [&](std::size_t i, std::size_t j) {
+    double r2 = 0.0;
+    for (int d = 0; d < D; ++d) r2 += (s[d][i] - s[d][j]) * (s[d][i] - s[d][j]);
+    return r2;
+  };
+  std::size_t pairs = 0;
+  for (std::int64_t c = 0; c < grid.cellCount(); ++c) {
+    for (std::uint32_t i = grid.cellStart(c); i < grid.cellStart(c + 1); ++i) {
+      std::set<std::size_t> brute, stencil, query;
+      for (std::size_t j = 0; j < n; ++j)
+        if (dist2(i, j) < r2max) brute.insert(j);
+      grid.forEachStencilRun(c, 2, [&](std::uint32_t b, std::uint32_t e) {
+        for (std::uint32_t j = b; j < e; ++j)
+          if (dist2(i, j) < r2max) stencil.insert(j);
+      });
+      std::array<double, D> p;
+      for (int d = 0; d < D; ++d) p[d] = s[d][i];
+      grid.forEachCandidate(p, 2.0 * h, [&](std::uint32_t j) {
+        if (dist2(i, j) < r2max) query.insert(j);
+      });
+      ASSERT_EQ(brute, stencil) << "particle " << i;
+      ASSERT_EQ(brute, query) << "particle " << i;
+      pairs += brute.size();
+    }
+  }
+  EXPECT_GT(pairs, n);  // the test saw real neighbours, not only self-pairs
+}
+
+TEST(CellGrid, EqualsBruteForce2D) { compareWithBruteForce<2>(1); }
+TEST(CellGrid, EqualsBruteForce3D) { compareWithBruteForce<3>(2); }
+
+TEST(CellGrid, OutsideIsMinusOne) {
+  sph::Box dom;
+  dom.max = {1.0, 1.0, 0.0};
+  sph::CellGrid<2> g(dom, 0.1);
+  EXPECT_EQ(g.cellOf({-0.01, 0.5}), -1);
+  EXPECT_EQ(g.cellOf({0.5, 1.0}), -1);
+  EXPECT_EQ(g.cellOf({0.05, 0.15}), 10);  // x fastest: (0, 1) -> 0 + 1 * 10
+}
+
+}  // namespace
