@@ -91,7 +91,7 @@ std::vector<double> evaluateProbes(const Simulation<D>& sim) {
       case ProbeSpec::Type::SurfaceHeight: {
         auto select = [&](std::size_t i) {
           for (int d = 0; d < D - 1; ++d)
-            if (std::abs(P.x[d][i] - pr.position[d]) >= 0.5 * dp) return false;
+            if (std::abs(P.x[d][i] - pr.position[d]) > 0.5 * dp) return false;
           return true;
         };
         auto key = [&](std::size_t i) { return P.x[D - 1][i]; };

@@ -49,31 +49,73 @@ struct NeighborBuffer {
   std::size_t bytes() const { return (2 * D + 5) * rho.capacity() * sizeof(double); }
 };
 
-/// Constants of the pair loops.
+/// Constants of the pair loops. The loops take them (and the kernel) by
+/// value: through a reference g++ 12 keeps reloading them and gives up
+/// vectorising.
 struct PairConsts {
   double h, eta2, supp2, q1, q2, visc2;  // visc2 = 2 x dynamic viscosity
 };
 
+/// What a pass needs copied into the neighbour buffer.
+enum Fill : unsigned { kKinematic = 1u, kThermo = 2u, kDensity = 4u };
+
 template <int D>
 void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t cell,
                 const Particles<D>& P, const std::vector<double>& prho2,
-                const std::vector<double>& c) {
+                const std::vector<double>& c, unsigned what) {
   std::size_t total = 0;
   grid.forEachStencilRun(cell, kReach, [&](std::uint32_t b, std::uint32_t e) { total += e - b; });
   B.ensure(total + kSimdPad);
   std::size_t n = 0;
+  // Runs are short (a few cells): one fused loop over restrict pointers per
+  // run; separate per-field loops become a memmove call each.
+  const std::int32_t fluidKind = static_cast<std::int32_t>(Kind::Fluid);
+  const bool kin = what & kKinematic, thermo = what & kThermo,
+             dens = what & (kThermo | kDensity);
   grid.forEachStencilRun(cell, kReach, [&](std::uint32_t b, std::uint32_t e) {
     const std::size_t len = e - b;
-    for (int d = 0; d < D; ++d) {
-      std::copy_n(P.x[d].data() + b, len, B.x[d].data() + n);
-      std::copy_n(P.v[d].data() + b, len, B.v[d].data() + n);
+    double* __restrict bx = B.x[0].data() + n;
+    double* __restrict by = B.x[1].data() + n;
+    double* __restrict bz = B.x[D - 1].data() + n;
+    double* __restrict bvx = B.v[0].data() + n;
+    double* __restrict bvy = B.v[1].data() + n;
+    double* __restrict bvz = B.v[D - 1].data() + n;
+    double* __restrict bm = B.m.data() + n;
+    double* __restrict bf = B.fluid.data() + n;
+    double* __restrict br = B.rho.data() + n;
+    double* __restrict bp = B.prho2.data() + n;
+    double* __restrict bc = B.c.data() + n;
+    const double* __restrict px = P.x[0].data() + b;
+    const double* __restrict py = P.x[1].data() + b;
+    const double* __restrict pz = P.x[D - 1].data() + b;
+    const double* __restrict pvx = P.v[0].data() + b;
+    const double* __restrict pvy = P.v[1].data() + b;
+    const double* __restrict pvz = P.v[D - 1].data() + b;
+    const double* __restrict pm = P.mass.data() + b;
+    const std::int32_t* __restrict pk = P.kind.data() + b;
+    const double* __restrict pr = P.rho.data() + b;
+    const double* __restrict pp = prho2.data() + b;
+    const double* __restrict pc = c.data() + b;
+    for (std::size_t k = 0; k < len; ++k) {
+      bx[k] = px[k];
+      by[k] = py[k];
+      if constexpr (D == 3) bz[k] = pz[k];
+      bm[k] = pm[k];
+      bf[k] = pk[k] == fluidKind ? 1.0 : 0.0;
     }
-    std::copy_n(P.rho.data() + b, len, B.rho.data() + n);
-    std::copy_n(prho2.data() + b, len, B.prho2.data() + n);
-    std::copy_n(c.data() + b, len, B.c.data() + n);
-    std::copy_n(P.mass.data() + b, len, B.m.data() + n);
-    for (std::size_t k = 0; k < len; ++k)
-      B.fluid[n + k] = P.kind[b + k] == static_cast<std::int32_t>(Kind::Fluid) ? 1.0 : 0.0;
+    if (kin)
+      for (std::size_t k = 0; k < len; ++k) {
+        bvx[k] = pvx[k];
+        bvy[k] = pvy[k];
+        if constexpr (D == 3) bvz[k] = pvz[k];
+      }
+    if (dens)
+      for (std::size_t k = 0; k < len; ++k) br[k] = pr[k];
+    if (thermo)
+      for (std::size_t k = 0; k < len; ++k) {
+        bp[k] = pp[k];
+        bc[k] = pc[k];
+      }
     n += len;
   });
   const std::size_t padded = (n + kSimdPad - 1) / kSimdPad * kSimdPad;
@@ -95,7 +137,7 @@ void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t cell
 /// (Morris et al. 1997) and continuity for one fluid particle i over the
 /// buffer. Returns the max |mu_ij| for the time-step limit.
 template <int D, class K>
-double fluidRates(const K& kern, const PairConsts& pc, const NeighborBuffer<D>& B,
+double fluidRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B,
                   const double* xi, const double* vi, double rhoi, double prho2i, double ci,
                   double* acc, double& drho) {
   const double* bx = B.x[0].data();
@@ -145,10 +187,11 @@ double fluidRates(const K& kern, const PairConsts& pc, const NeighborBuffer<D>& 
   return mm;
 }
 
-/// Continuity for a boundary particle: from fluid neighbours only.
-template <int D, class K>
-double wallDensityRate(const K& kern, const PairConsts& pc, const NeighborBuffer<D>& B,
-                       const double* xi, const double* vi) {
+/// Continuity, drho_i/dt = sum_j m_j (v_i - v_j) . grad W_ij; a boundary
+/// particle (FluidOnly) sums over fluid neighbours only.
+template <int D, bool FluidOnly, class K>
+double densityRate(const K kern, const PairConsts pc, const NeighborBuffer<D>& B,
+                   const double* xi, const double* vi) {
   const double* bx = B.x[0].data();
   const double* by = B.x[1].data();
   const double* bz = D == 3 ? B.x[2].data() : nullptr;
@@ -171,14 +214,14 @@ double wallDensityRate(const K& kern, const PairConsts& pc, const NeighborBuffer
     const double F = r2 < pc.supp2 ? kern.F(r) : 0.0;
     const double vdx = (v0 - bvx[j]) * dx + (v1 - bvy[j]) * dy +
                        (D == 3 ? (v2 - bvz[j]) * dz : 0.0);
-    dr += bm[j] * bf[j] * F * vdx;
+    dr += (FluidOnly ? bm[j] * bf[j] : bm[j]) * F * vdx;
   }
   return dr;
 }
 
 /// Shepard filter, eqs. (3)-(4): rho_i = sum m_j W_ij / sum (m_j / rho_j) W_ij.
 template <int D, class K>
-double shepardDensity(const K& kern, const PairConsts& pc, const NeighborBuffer<D>& B,
+double shepardDensity(const K kern, const PairConsts pc, const NeighborBuffer<D>& B,
                       const double* xi) {
   const double* bx = B.x[0].data();
   const double* by = B.x[1].data();
@@ -208,6 +251,7 @@ struct Simulation<D>::Impl {
   std::vector<NeighborBuffer<D>> buffers;  // one per thread
   std::vector<double> p, prho2, c;         // per particle, from the EOS
   std::vector<double> scratch;             // Shepard output, permutation
+  std::vector<double> drhoLeft;            // continuity rate at the start of the step
   std::vector<std::int64_t> scratch64;
   std::vector<std::int32_t> scratch32;
   std::vector<std::uint32_t> order;
@@ -344,7 +388,7 @@ void Simulation<D>::computeRates() {
       for (std::int64_t cell = 0; cell < ncells; ++cell) {
         const std::uint32_t b = grid_.cellStart(cell), e = grid_.cellStart(cell + 1);
         if (b == e) continue;
-        fillBuffer(B, grid_, cell, pts_, I.prho2, I.c);
+        fillBuffer(B, grid_, cell, pts_, I.prho2, I.c, kKinematic | kThermo);
         for (std::uint32_t i = b; i < e; ++i) {
           double xi[D], vi[D];
           for (int d = 0; d < D; ++d) {
@@ -366,7 +410,7 @@ void Simulation<D>::computeRates() {
             mumax = std::max(mumax, mu);
             amax2 = std::max(amax2, a2);
           } else {
-            pts_.drho[i] = wallDensityRate<D>(kern, pc, B, xi, vi);
+            pts_.drho[i] = densityRate<D, true>(kern, pc, B, xi, vi);
           }
         }
       }
@@ -379,6 +423,34 @@ void Simulation<D>::computeRates() {
   const double nu = params_.fluid.viscosity / params_.fluid.rho0;
   limits_.viscous = nu > 0.0 ? 0.125 * h_ * h_ / nu : inf;
   limits_.cap = params_.numerics.max_dt > 0.0 ? params_.numerics.max_dt : inf;
+}
+
+template <int D>
+void Simulation<D>::computeDensityRates() {
+  Impl& I = *impl_;
+  const PairConsts pc = I.consts(params_, h_);
+  dispatchKernel<D>(params_.numerics.kernel, h_, [&](const auto& kern) {
+    const std::int64_t ncells = grid_.cellCount();
+#pragma omp parallel
+    {
+      NeighborBuffer<D>& B = I.buffer();
+#pragma omp for schedule(dynamic, 64)
+      for (std::int64_t cell = 0; cell < ncells; ++cell) {
+        const std::uint32_t b = grid_.cellStart(cell), e = grid_.cellStart(cell + 1);
+        if (b == e) continue;
+        fillBuffer(B, grid_, cell, pts_, I.prho2, I.c, kKinematic);
+        for (std::uint32_t i = b; i < e; ++i) {
+          double xi[D], vi[D];
+          for (int d = 0; d < D; ++d) {
+            xi[d] = pts_.x[d][i];
+            vi[d] = pts_.v[d][i];
+          }
+          pts_.drho[i] = pts_.isFluid(i) ? densityRate<D, false>(kern, pc, B, xi, vi)
+                                         : densityRate<D, true>(kern, pc, B, xi, vi);
+        }
+      }
+    }
+  });
 }
 
 template <int D>
@@ -397,7 +469,7 @@ void Simulation<D>::applyShepardFilter() {
         bool anyFluid = false;
         for (std::uint32_t i = b; i < e && !anyFluid; ++i) anyFluid = pts_.isFluid(i);
         if (!anyFluid) continue;
-        fillBuffer(B, grid_, cell, pts_, I.prho2, I.c);
+        fillBuffer(B, grid_, cell, pts_, I.prho2, I.c, kDensity);
         for (std::uint32_t i = b; i < e; ++i) {
           if (!pts_.isFluid(i)) continue;
           double xi[D];
@@ -412,39 +484,46 @@ void Simulation<D>::applyShepardFilter() {
 
 template <int D>
 void Simulation<D>::step() {
+  Impl& I = *impl_;
   const double dt = limits_.dt();
   const double half = 0.5 * dt;
   const double rho0 = eos_.rho0;
-  const std::size_t n = pts_.size();
   updateGates();
-  // Kick and drift.
+  // 1. Kick: v^{n+1/2} = v^n + dt/2 a^n.
+  const std::size_t n = pts_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (pts_.isFluid(i))
+      for (int d = 0; d < D; ++d) pts_.v[d][i] += half * pts_.a[d][i];
+  // 2. Continuity at x^n with v^{n+1/2} (the density must be advanced with
+  //    the half-step velocity: rates taken from one simultaneous evaluation
+  //    make the acoustic modes grow like forward Euler).
+  computeDensityRates();
+  // 3. Drift: x^{n+1} = x^n + dt v^{n+1/2}, rho* = rho^n + dt drho(x^n).
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (pts_.isFluid(i)) {
-      for (int d = 0; d < D; ++d) {
-        pts_.v[d][i] += half * pts_.a[d][i];
-        pts_.x[d][i] += dt * pts_.v[d][i];
-      }
-      pts_.rho[i] += half * pts_.drho[i];
-    } else {
-      for (int d = 0; d < D; ++d) pts_.x[d][i] += dt * pts_.v[d][i];
-      pts_.rho[i] = std::max(rho0, pts_.rho[i] + half * pts_.drho[i]);
-    }
+    for (int d = 0; d < D; ++d) pts_.x[d][i] += dt * pts_.v[d][i];
+    const double r = pts_.rho[i] + dt * pts_.drho[i];
+    pts_.rho[i] = pts_.isFluid(i) ? r : std::max(rho0, r);
   }
   t_ += dt;
   ++nsteps_;
   removeOutside();
   sortByCell();
+  // 4. Forces at x^{n+1} with rho*, and the continuity rate at x^{n+1};
+  //    the density is then corrected to the trapezoidal rule (second order).
+  I.drhoLeft.assign(pts_.drho.begin(), pts_.drho.end());
   computeRates();
-  // Second kick with the new rates.
   const std::size_t m = pts_.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < m; ++i) {
+    const double r = pts_.rho[i] + half * (pts_.drho[i] - I.drhoLeft[i]);
     if (pts_.isFluid(i)) {
+      pts_.rho[i] = r;
+      // 5. Kick: v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}.
       for (int d = 0; d < D; ++d) pts_.v[d][i] += half * pts_.a[d][i];
-      pts_.rho[i] += half * pts_.drho[i];
     } else {
-      pts_.rho[i] = std::max(rho0, pts_.rho[i] + half * pts_.drho[i]);
+      pts_.rho[i] = std::max(rho0, r);
     }
   }
   const int every = params_.numerics.shepard_every;

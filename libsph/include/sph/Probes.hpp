@@ -17,7 +17,7 @@ inline constexpr int kConnectedNeighbours = 2;
 ///   the point, sum_j (m_j/rho_j) p_j W / sum_j (m_j/rho_j) W [Pa]; NaN if no
 ///   fluid within 2h.
 /// - SurfaceHeight: top of the highest connected fluid particle (centre +
-///   dp/2) whose horizontal distance to the gauge is below dp/2 in every
+///   dp/2) whose horizontal distance to the gauge is at most dp/2 in every
 ///   horizontal coordinate [m]; NaN if the gauge is dry.
 /// - Front: largest x of a connected fluid particle centred above
 ///   min_height, plus dp/2 [m]; NaN if there is none.

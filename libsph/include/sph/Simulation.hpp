@@ -35,9 +35,15 @@ struct Diagnostics {
 /// One simulation. Usage: construct from the validated parameters (this
 /// builds the particles), then call step() until time() >= end_time.
 ///
-/// Each step is a kick-drift-kick (velocity Verlet) update with one rate
-/// evaluation: v, rho += dt/2 rates; x += dt v; sort; rates at the new
-/// positions; v, rho += dt/2 rates; Shepard filter every N steps.
+/// Each step is a kick-drift-kick (velocity Verlet) update in which the
+/// density is a configuration variable like the positions:
+///   v^{n+1/2} = v^n + dt/2 a^n
+///   x^{n+1}   = x^n + dt v^{n+1/2}
+///   rho^{n+1} = rho^n + dt/2 [drho(x^n, v^{n+1/2}) + drho(x^{n+1}, v^{n+1/2})]
+///   v^{n+1}   = v^{n+1/2} + dt/2 a(x^{n+1}, rho*)  with rho* = rho^n + dt drho(x^n, v^{n+1/2})
+/// It costs one continuity pass and one full pass per step, is second
+/// order, and for the acoustic modes it is the stable staggered leapfrog.
+/// The Shepard filter runs every N steps.
 ///
 /// Results do not depend on the number of OpenMP threads: each particle
 /// sums over its own neighbours in a fixed order (gather form).
@@ -73,6 +79,8 @@ public:
   void applyShepardFilter();
   /// Recomputes accelerations and density rates for the current state.
   void computeRates();
+  /// Recomputes the density rates only (continuity with current velocities).
+  void computeDensityRates();
 
 private:
   struct Impl;
