@@ -16,3 +16,7 @@ target_link_libraries(sph
   PUBLIC sph_headers OpenMP::OpenMP_CXX
   PRIVATE sphfsi_options fmt::fmt VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_compile_options(sph PRIVATE -O3)
+# The neighbour-buffer fill copies many short runs: as memmove calls they
+# cost more than the pair loop itself.
+set_source_files_properties(src/Simulation.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-tree-loop-distribute-patterns")

@@ -31,8 +31,9 @@ constexpr double kFar = 1e30;    // position of padding entries: never a neighbo
 
 /// Neighbour data of one target cell's stencil, copied once into contiguous
 /// arrays so that each target particle runs one long vectorised loop.
+/// Cache-line aligned: the buffers of two threads must not share a line.
 template <int D>
-struct NeighborBuffer {
+struct alignas(64) NeighborBuffer {
   std::array<std::vector<double>, D> x, v;
   std::vector<double> rho, prho2, c, m, fluid;
   std::size_t n = 0;
@@ -56,66 +57,99 @@ struct PairConsts {
   double h, eta2, supp2, q1, q2, visc2;  // visc2 = 2 x dynamic viscosity
 };
 
-/// What a pass needs copied into the neighbour buffer.
-enum Fill : unsigned { kKinematic = 1u, kThermo = 2u, kDensity = 4u };
+/// The fields the pair loops read, copied once per pass in sorted order
+/// into arrays padded by kSimdPad entries, so that the buffer fill may copy
+/// whole 8-wide chunks past the end of a run.
+template <int D>
+struct Packed {
+  std::array<std::vector<double>, D> x, v;
+  std::vector<double> rho, prho2, c, m, fluid;
 
+  void pack(const Particles<D>& P, const std::vector<double>& prho2In,
+            const std::vector<double>& cIn) {
+    const std::size_t n = P.size(), size = n + kSimdPad;
+    for (int d = 0; d < D; ++d) {
+      x[d].resize(size, kFar);
+      v[d].resize(size, 0.0);
+    }
+    for (auto* f : {&rho, &prho2, &c, &m, &fluid}) f->resize(size, 0.0);
+    const std::int32_t fluidKind = static_cast<std::int32_t>(Kind::Fluid);
+    // The EOS fields are current only right after they were computed.
+    const bool thermo = prho2In.size() == n && cIn.size() == n;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int d = 0; d < D; ++d) {
+        x[d][i] = P.x[d][i];
+        v[d][i] = P.v[d][i];
+      }
+      rho[i] = P.rho[i];
+      prho2[i] = thermo ? prho2In[i] : 0.0;
+      c[i] = thermo ? cIn[i] : 0.0;
+      m[i] = P.mass[i];
+      fluid[i] = P.kind[i] == fluidKind ? 1.0 : 0.0;
+    }
+    countFluid(P);
+    for (std::size_t i = n; i < size; ++i) {  // padding: far away, massless
+      for (int d = 0; d < D; ++d) {
+        x[d][i] = kFar;
+        v[d][i] = 0.0;
+      }
+      rho[i] = 1.0;
+      prho2[i] = c[i] = m[i] = fluid[i] = 0.0;
+    }
+  }
+  std::size_t bytes() const {
+    return (2 * D + 5) * rho.capacity() * sizeof(double) + fluidBefore.capacity() * 4;
+  }
+
+  /// fluidBefore[i]: number of fluid particles among 0..i-1 (sorted order).
+  std::vector<std::uint32_t> fluidBefore;
+  void countFluid(const Particles<D>& P) {
+    const std::size_t n = P.size();
+    fluidBefore.resize(n + 1);
+    fluidBefore[0] = 0;
+    for (std::size_t i = 0; i < n; ++i) fluidBefore[i + 1] = fluidBefore[i] + (P.isFluid(i) ? 1u : 0u);
+  }
+  /// Whether the stencil of a cell holds any fluid particle: boundary
+  /// particles without one have zero rates and need no pair loop.
+  bool fluidNear(const CellGrid<D>& grid, std::int64_t cell) const {
+    bool any = false;
+    grid.forEachStencilRun(cell, kReach, [&](std::uint32_t b, std::uint32_t e) {
+      any = any || fluidBefore[e] != fluidBefore[b];
+    });
+    return any;
+  }
+};
+
+/// Copies the stencil of `cell` into the buffer and pads it to a multiple
+/// of kSimdPad with massless far-away entries. Runs are short (a few cells),
+/// so each field is copied in whole 8-wide chunks (one vector move each);
+/// what a chunk writes past a run's end is overwritten by the next run.
 template <int D>
 void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t cell,
-                const Particles<D>& P, const std::vector<double>& prho2,
-                const std::vector<double>& c, unsigned what) {
+                const Packed<D>& P, bool thermo) {
   std::size_t total = 0;
   grid.forEachStencilRun(cell, kReach, [&](std::uint32_t b, std::uint32_t e) { total += e - b; });
-  B.ensure(total + kSimdPad);
+  B.ensure(total + 2 * kSimdPad);
+  auto copy = [](double* __restrict dst, const double* __restrict src, std::size_t len) {
+    for (std::size_t k = 0; k < len; k += kSimdPad)
+#pragma omp simd
+      for (int l = 0; l < kSimdPad; ++l) dst[k + l] = src[k + l];
+  };
   std::size_t n = 0;
-  // Runs are short (a few cells): one fused loop over restrict pointers per
-  // run; separate per-field loops become a memmove call each.
-  const std::int32_t fluidKind = static_cast<std::int32_t>(Kind::Fluid);
-  const bool kin = what & kKinematic, thermo = what & kThermo,
-             dens = what & (kThermo | kDensity);
   grid.forEachStencilRun(cell, kReach, [&](std::uint32_t b, std::uint32_t e) {
     const std::size_t len = e - b;
-    double* __restrict bx = B.x[0].data() + n;
-    double* __restrict by = B.x[1].data() + n;
-    double* __restrict bz = B.x[D - 1].data() + n;
-    double* __restrict bvx = B.v[0].data() + n;
-    double* __restrict bvy = B.v[1].data() + n;
-    double* __restrict bvz = B.v[D - 1].data() + n;
-    double* __restrict bm = B.m.data() + n;
-    double* __restrict bf = B.fluid.data() + n;
-    double* __restrict br = B.rho.data() + n;
-    double* __restrict bp = B.prho2.data() + n;
-    double* __restrict bc = B.c.data() + n;
-    const double* __restrict px = P.x[0].data() + b;
-    const double* __restrict py = P.x[1].data() + b;
-    const double* __restrict pz = P.x[D - 1].data() + b;
-    const double* __restrict pvx = P.v[0].data() + b;
-    const double* __restrict pvy = P.v[1].data() + b;
-    const double* __restrict pvz = P.v[D - 1].data() + b;
-    const double* __restrict pm = P.mass.data() + b;
-    const std::int32_t* __restrict pk = P.kind.data() + b;
-    const double* __restrict pr = P.rho.data() + b;
-    const double* __restrict pp = prho2.data() + b;
-    const double* __restrict pc = c.data() + b;
-    for (std::size_t k = 0; k < len; ++k) {
-      bx[k] = px[k];
-      by[k] = py[k];
-      if constexpr (D == 3) bz[k] = pz[k];
-      bm[k] = pm[k];
-      bf[k] = pk[k] == fluidKind ? 1.0 : 0.0;
+    for (int d = 0; d < D; ++d) {
+      copy(B.x[d].data() + n, P.x[d].data() + b, len);
+      copy(B.v[d].data() + n, P.v[d].data() + b, len);
     }
-    if (kin)
-      for (std::size_t k = 0; k < len; ++k) {
-        bvx[k] = pvx[k];
-        bvy[k] = pvy[k];
-        if constexpr (D == 3) bvz[k] = pvz[k];
-      }
-    if (dens)
-      for (std::size_t k = 0; k < len; ++k) br[k] = pr[k];
-    if (thermo)
-      for (std::size_t k = 0; k < len; ++k) {
-        bp[k] = pp[k];
-        bc[k] = pc[k];
-      }
+    copy(B.m.data() + n, P.m.data() + b, len);
+    copy(B.fluid.data() + n, P.fluid.data() + b, len);
+    copy(B.rho.data() + n, P.rho.data() + b, len);
+    if (thermo) {
+      copy(B.prho2.data() + n, P.prho2.data() + b, len);
+      copy(B.c.data() + n, P.c.data() + b, len);
+    }
     n += len;
   });
   const std::size_t padded = (n + kSimdPad - 1) / kSimdPad * kSimdPad;
@@ -252,6 +286,7 @@ struct Simulation<D>::Impl {
   std::vector<double> p, prho2, c;         // per particle, from the EOS
   std::vector<double> scratch;             // Shepard output, permutation
   std::vector<double> drhoLeft;            // continuity rate at the start of the step
+  Packed<D> packed;                        // what the pair loops read
   std::vector<std::int64_t> scratch64;
   std::vector<std::int32_t> scratch32;
   std::vector<std::uint32_t> order;
@@ -379,6 +414,7 @@ void Simulation<D>::computeRates() {
   const PairConsts pc = I.consts(params_, h_);
   const auto& g = params_.gravity;
   double cmax = 0.0, mumax = 0.0, amax2 = 0.0;
+  I.packed.pack(pts_, I.prho2, I.c);
   dispatchKernel<D>(params_.numerics.kernel, h_, [&](const auto& kern) {
     const std::int64_t ncells = grid_.cellCount();
 #pragma omp parallel reduction(max : cmax, mumax, amax2)
@@ -388,7 +424,11 @@ void Simulation<D>::computeRates() {
       for (std::int64_t cell = 0; cell < ncells; ++cell) {
         const std::uint32_t b = grid_.cellStart(cell), e = grid_.cellStart(cell + 1);
         if (b == e) continue;
-        fillBuffer(B, grid_, cell, pts_, I.prho2, I.c, kKinematic | kThermo);
+        if (I.packed.fluidBefore[e] == I.packed.fluidBefore[b] && !I.packed.fluidNear(grid_, cell)) {
+          for (std::uint32_t i = b; i < e; ++i) pts_.drho[i] = 0.0;  // dry boundary
+          continue;
+        }
+        fillBuffer(B, grid_, cell, I.packed, true);
         for (std::uint32_t i = b; i < e; ++i) {
           double xi[D], vi[D];
           for (int d = 0; d < D; ++d) {
@@ -429,6 +469,7 @@ template <int D>
 void Simulation<D>::computeDensityRates() {
   Impl& I = *impl_;
   const PairConsts pc = I.consts(params_, h_);
+  I.packed.pack(pts_, I.prho2, I.c);
   dispatchKernel<D>(params_.numerics.kernel, h_, [&](const auto& kern) {
     const std::int64_t ncells = grid_.cellCount();
 #pragma omp parallel
@@ -438,7 +479,11 @@ void Simulation<D>::computeDensityRates() {
       for (std::int64_t cell = 0; cell < ncells; ++cell) {
         const std::uint32_t b = grid_.cellStart(cell), e = grid_.cellStart(cell + 1);
         if (b == e) continue;
-        fillBuffer(B, grid_, cell, pts_, I.prho2, I.c, kKinematic);
+        if (I.packed.fluidBefore[e] == I.packed.fluidBefore[b] && !I.packed.fluidNear(grid_, cell)) {
+          for (std::uint32_t i = b; i < e; ++i) pts_.drho[i] = 0.0;  // dry boundary
+          continue;
+        }
+        fillBuffer(B, grid_, cell, I.packed, false);
         for (std::uint32_t i = b; i < e; ++i) {
           double xi[D], vi[D];
           for (int d = 0; d < D; ++d) {
@@ -458,6 +503,7 @@ void Simulation<D>::applyShepardFilter() {
   Impl& I = *impl_;
   I.scratch.assign(pts_.rho.begin(), pts_.rho.end());
   const PairConsts pc = I.consts(params_, h_);
+  I.packed.pack(pts_, I.prho2, I.c);
   dispatchKernel<D>(params_.numerics.kernel, h_, [&](const auto& kern) {
     const std::int64_t ncells = grid_.cellCount();
 #pragma omp parallel
@@ -469,7 +515,7 @@ void Simulation<D>::applyShepardFilter() {
         bool anyFluid = false;
         for (std::uint32_t i = b; i < e && !anyFluid; ++i) anyFluid = pts_.isFluid(i);
         if (!anyFluid) continue;
-        fillBuffer(B, grid_, cell, pts_, I.prho2, I.c, kDensity);
+        fillBuffer(B, grid_, cell, I.packed, false);
         for (std::uint32_t i = b; i < e; ++i) {
           if (!pts_.isFluid(i)) continue;
           double xi[D];
