@@ -1,1 +1,36 @@
-# filled below
+add_executable(sph_integration_tests
+  test_hydrostatic.cpp
+  test_dambreak3d.cpp
+  test_cli_run.cpp)
+target_include_directories(sph_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(sph_integration_tests PRIVATE
+  sphfsi_options sph::sph sphfsi_case GTest::gtest_main VTK::IOXML VTK::CommonDataModel)
+target_compile_definitions(sph_integration_tests PRIVATE
+  SPHFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPHFSI_EXE="$<TARGET_FILE:sphfsi>")
+add_dependencies(sph_integration_tests sphfsi)
+gtest_discover_tests(sph_integration_tests PROPERTIES LABELS integration TIMEOUT 900
+  DISCOVERY_TIMEOUT 60)
+
+# Bad input on the command line: message naming file, line and key; exit 2;
+# nothing written. The expected messages are listed in bad_cases/README.md.
+set(bad_unknown_key "unknown_key.toml:11:1: error: unknown key 'numerics.spacng'")
+set(bad_wrong_type "wrong_type.toml:12:11: error: key 'numerics.spacing': expected a number, got a string")
+set(bad_out_of_range "out_of_range.toml:15:7: error: key 'numerics.cfl': must be in (0, 1], got 1.5")
+set(bad_syntax_error "syntax_error.toml:12:10: error:")
+set(bad_missing_key "missing_key.toml:10:1: error: missing key 'numerics.end_time'")
+foreach(name unknown_key wrong_type out_of_range syntax_error missing_key)
+  add_test(NAME cli.bad_input.${name}
+    COMMAND ${CMAKE_COMMAND}
+      -DSPHFSI=$<TARGET_FILE:sphfsi>
+      -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/bad_cases/${name}.toml
+      "-DEXPECT=${bad_${name}}"
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bad_output_${name}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_case.cmake)
+  set_tests_properties(cli.bad_input.${name} PROPERTIES LABELS integration)
+endforeach()
+add_test(NAME cli.missing_case_file
+  COMMAND ${CMAKE_COMMAND} -DSPHFSI=$<TARGET_FILE:sphfsi>
+    -DCASE=${CMAKE_CURRENT_BINARY_DIR}/no_such_case.toml "-DEXPECT=no_such_case.toml"
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bad_output_missing
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_case.cmake)
+set_tests_properties(cli.missing_case_file PROPERTIES LABELS integration)

@@ -1,0 +1,72 @@
+// Hydrostatic tank (2D), released at uniform density: after settling the
+// bottom pressure is rho0 g H, no fluid leaves the tank, and the kinetic
+// energy of the start-up has decayed.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "support/CaseRun.hpp"
+
+namespace {
+
+TEST(Hydrostatic, SettlesToHydrostaticPressure) {
+  sph::CaseParams p = sphtest::shippedCase("hydrostatic2d");
+  p.numerics.spacing = 0.01;  // 20 particles over H: coarse enough for CI
+  ASSERT_FALSE(p.fluid_blocks.at(0).hydrostatic);  // the case starts out of equilibrium
+  const double H = 0.2, L = 0.4, g = 9.81, rho0 = p.fluid.rho0;
+  sph::Simulation<2> sim(p);
+
+  // Kinetic energy over time, and the particle pressure fitted linearly in
+  // depth over the middle half of the tank during the last 0.5 s (which
+  // also averages the remaining acoustic oscillation of the column).
+  std::vector<double> t, ke;
+  double sxx = 0, sx = 0, sy = 0, sxy = 0, sn = 0;
+  auto onSample = [&](const sph::Simulation<2>& s) {
+    t.push_back(s.time());
+    ke.push_back(s.diagnostics().kinetic_energy);
+    if (s.time() < 1.5) return;
+    const auto& P = s.particles();
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (!P.isFluid(i) || P.x[0][i] < 0.25 * L || P.x[0][i] > 0.75 * L) continue;
+      // Below the top two layers, where the kernel is not truncated by the surface.
+      if (P.x[1][i] > H - 2.0 * p.numerics.spacing) continue;
+      const double y = P.x[1][i], pr = s.eos().pressure(P.rho[i]);
+      sx += y, sy += pr, sxx += y * y, sxy += y * pr, sn += 1;
+    }
+  };
+  sphtest::runSampled(sim, 2.0, 0.01, onSample);
+
+  const double slope = (sn * sxy - sx * sy) / (sn * sxx - sx * sx);
+  const double bottom = (sy - slope * sx) / sn;
+  std::printf("hydrostatic: p(y=0) = %.1f Pa (rho0 g H = %.1f), dp/dy = %.1f Pa/m (-rho0 g = %.1f)\n",
+              bottom, rho0 * g * H, slope, -rho0 * g);
+  // 3 %: the bound; weak compressibility alone lowers the column by
+  // g H / c0^2 ~ 0.5 %, the dynamic-boundary wall offset adds ~dp/(2H).
+  EXPECT_NEAR(bottom, rho0 * g * H, 0.03 * rho0 * g * H);
+  EXPECT_NEAR(slope, -rho0 * g, 0.03 * rho0 * g);
+
+  // No fluid outside the walls (their inner faces bound [0, L] x [0, ...]).
+  const auto& P = sim.particles();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!P.isFluid(i)) continue;
+    EXPECT_GT(P.x[0][i], 0.0);
+    EXPECT_LT(P.x[0][i], L);
+    EXPECT_GT(P.x[1][i], 0.0);
+  }
+  EXPECT_EQ(sim.diagnostics().lost_fluid, 0u);
+
+  // Kinetic energy decays: the late level is well below the start-up peak.
+  double early = 0, late = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] < 0.5) early = std::max(early, ke[k]);
+    if (t[k] >= 1.5) late = std::max(late, ke[k]);
+  }
+  std::printf("hydrostatic: kinetic energy peak %.3g J (t < 0.5 s), %.3g J (t > 1.5 s)\n", early, late);
+  EXPECT_GT(early, 0.0);
+  EXPECT_LT(late, 0.05 * early);
+  // And the water is nearly at rest: v_max < 0.05 sqrt(g H) (start-up sloshing decayed).
+  EXPECT_LT(sim.diagnostics().max_speed, 0.05 * std::sqrt(g * H));
+}
+
+}  // namespace

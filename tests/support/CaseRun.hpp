@@ -1,0 +1,97 @@
+#pragma once
+// Test support: shipped cases, reference CSV files and probe time series.
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "CaseFile.hpp"
+#include <sph/Probes.hpp>
+#include <sph/Simulation.hpp>
+
+namespace sphtest {
+
+inline std::string sourcePath(const std::string& rel) { return std::string(SPHFSI_SOURCE_DIR) + "/" + rel; }
+
+/// A case shipped in data/cases/, read and validated as the application does.
+inline sph::CaseParams shippedCase(const std::string& name) {
+  sph::CaseParams p = sphfsi::app::loadCase(sourcePath("data/cases/" + name + ".toml"));
+  sph::validate(p);
+  return p;
+}
+
+/// Columns of a CSV file whose comment lines start with '#'; the first
+/// other line is the header.
+struct Table {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> cols;
+};
+
+inline Table readCsv(const std::string& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << "cannot read " << path;
+  Table t;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream ss(line);
+    std::string cell;
+    std::size_t k = 0;
+    while (std::getline(ss, cell, ',')) {
+      if (header) {
+        t.names.push_back(cell);
+        t.cols.emplace_back();
+      } else {
+        t.cols.at(k++).push_back(std::stod(cell));
+      }
+    }
+    header = false;
+  }
+  return t;
+}
+
+/// Linear interpolation in a table sorted by x; NaN outside it.
+inline double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  for (std::size_t i = 0; i + 1 < x.size(); ++i)
+    if (x[i] <= at && at <= x[i + 1]) return y[i] + (y[i + 1] - y[i]) * (at - x[i]) / (x[i + 1] - x[i]);
+  return std::nan("");
+}
+
+/// Runs a simulation to t_end, sampling its probes every `interval`.
+struct Series {
+  std::vector<double> t;
+  std::vector<std::vector<double>> probe;  ///< probe[k][sample]
+};
+
+template <int D, class OnSample>
+Series runSampled(sph::Simulation<D>& sim, double tEnd, double interval, OnSample&& onSample) {
+  Series s;
+  s.probe.resize(sim.params().probes.size());
+  auto sample = [&] {
+    const auto v = sph::evaluateProbes(sim);
+    s.t.push_back(sim.time());
+    for (std::size_t k = 0; k < v.size(); ++k) s.probe[k].push_back(v[k]);
+    onSample(sim);
+  };
+  sample();
+  double next = interval;
+  while (sim.time() < tEnd) {
+    sim.step();
+    if (sim.time() >= next) {
+      sample();
+      next += interval;
+    }
+  }
+  return s;
+}
+
+template <int D>
+Series runSampled(sph::Simulation<D>& sim, double tEnd, double interval) {
+  return runSampled(sim, tEnd, interval, [](const sph::Simulation<D>&) {});
+}
+
+}  // namespace sphtest
