@@ -25,17 +25,24 @@ const char* DtLimits::limiting() const {
 
 namespace {
 
-constexpr int kSimdPad = 8;      // buffers are padded to a multiple of this
+// The pair loops run in single precision: 16 lanes per AVX-512 vector and
+// half the bytes per neighbour. Positions enter them relative to the target
+// cell (a float keeps ~1e-7 of h there), and every sum over neighbours is
+// converted back to double; the state (positions, velocities, densities)
+// and the time integration stay in double.
+using Real = float;
+
+constexpr int kSimdPad = 16;     // buffers are padded to a multiple of this
 constexpr int kReach = 2;        // cells of size h: 2h is two cells away
-constexpr double kFar = 1e30;    // position of padding entries: never a neighbour
+constexpr Real kFar = 1e15f;     // relative position of padding entries: never a neighbour
 
 /// Neighbour data of one target cell's stencil, copied once into contiguous
 /// arrays so that each target particle runs one long vectorised loop.
 /// Cache-line aligned: the buffers of two threads must not share a line.
 template <int D>
 struct alignas(64) NeighborBuffer {
-  std::array<std::vector<double>, D> x, v;
-  std::vector<double> rho, prho2, c, m, fluid;
+  std::array<std::vector<Real>, D> x, v;
+  std::vector<Real> rho, prho2, c, m, fluid;
   std::size_t n = 0;
 
   void ensure(std::size_t cap) {
@@ -47,32 +54,35 @@ struct alignas(64) NeighborBuffer {
     }
     for (auto* f : {&rho, &prho2, &c, &m, &fluid}) f->resize(cap);
   }
-  std::size_t bytes() const { return (2 * D + 5) * rho.capacity() * sizeof(double); }
+  std::size_t bytes() const { return (2 * D + 5) * rho.capacity() * sizeof(Real); }
 };
 
 /// Constants of the pair loops. The loops take them (and the kernel) by
 /// value: through a reference g++ 12 keeps reloading them and gives up
 /// vectorising.
 struct PairConsts {
-  double h, eta2, supp2, q1, q2, visc2;  // visc2 = 2 x dynamic viscosity
+  Real h, eta2, supp2, q1, q2, visc2;  // visc2 = 2 x dynamic viscosity
 };
 
 /// The fields the pair loops read, copied once per pass in sorted order
 /// into arrays padded by kSimdPad entries, so that the buffer fill may copy
-/// whole 8-wide chunks past the end of a run.
+/// whole chunks past the end of a run. Positions stay in double here.
 template <int D>
 struct Packed {
-  std::array<std::vector<double>, D> x, v;
-  std::vector<double> rho, prho2, c, m, fluid;
+  std::array<std::vector<double>, D> x;
+  std::array<std::vector<Real>, D> v;
+  std::vector<Real> rho, prho2, c, m, fluid;
+  /// fluidBefore[i]: number of fluid particles among 0..i-1 (sorted order).
+  std::vector<std::uint32_t> fluidBefore;
 
   void pack(const Particles<D>& P, const std::vector<double>& prho2In,
             const std::vector<double>& cIn) {
     const std::size_t n = P.size(), size = n + kSimdPad;
     for (int d = 0; d < D; ++d) {
-      x[d].resize(size, kFar);
-      v[d].resize(size, 0.0);
+      x[d].resize(size);
+      v[d].resize(size);
     }
-    for (auto* f : {&rho, &prho2, &c, &m, &fluid}) f->resize(size, 0.0);
+    for (auto* f : {&rho, &prho2, &c, &m, &fluid}) f->resize(size);
     const std::int32_t fluidKind = static_cast<std::int32_t>(Kind::Fluid);
     // The EOS fields are current only right after they were computed.
     const bool thermo = prho2In.size() == n && cIn.size() == n;
@@ -80,35 +90,29 @@ struct Packed {
     for (std::size_t i = 0; i < n; ++i) {
       for (int d = 0; d < D; ++d) {
         x[d][i] = P.x[d][i];
-        v[d][i] = P.v[d][i];
+        v[d][i] = Real(P.v[d][i]);
       }
-      rho[i] = P.rho[i];
-      prho2[i] = thermo ? prho2In[i] : 0.0;
-      c[i] = thermo ? cIn[i] : 0.0;
-      m[i] = P.mass[i];
-      fluid[i] = P.kind[i] == fluidKind ? 1.0 : 0.0;
+      rho[i] = Real(P.rho[i]);
+      prho2[i] = thermo ? Real(prho2In[i]) : Real(0);
+      c[i] = thermo ? Real(cIn[i]) : Real(0);
+      m[i] = Real(P.mass[i]);
+      fluid[i] = P.kind[i] == fluidKind ? Real(1) : Real(0);
     }
-    countFluid(P);
     for (std::size_t i = n; i < size; ++i) {  // padding: far away, massless
       for (int d = 0; d < D; ++d) {
-        x[d][i] = kFar;
-        v[d][i] = 0.0;
+        x[d][i] = 1e30;
+        v[d][i] = 0;
       }
-      rho[i] = 1.0;
-      prho2[i] = c[i] = m[i] = fluid[i] = 0.0;
+      rho[i] = 1;
+      prho2[i] = c[i] = m[i] = fluid[i] = 0;
     }
-  }
-  std::size_t bytes() const {
-    return (2 * D + 5) * rho.capacity() * sizeof(double) + fluidBefore.capacity() * 4;
-  }
-
-  /// fluidBefore[i]: number of fluid particles among 0..i-1 (sorted order).
-  std::vector<std::uint32_t> fluidBefore;
-  void countFluid(const Particles<D>& P) {
-    const std::size_t n = P.size();
     fluidBefore.resize(n + 1);
     fluidBefore[0] = 0;
     for (std::size_t i = 0; i < n; ++i) fluidBefore[i + 1] = fluidBefore[i] + (P.isFluid(i) ? 1u : 0u);
+  }
+  std::size_t bytes() const {
+    return D * x[0].capacity() * sizeof(double) + (D + 5) * rho.capacity() * sizeof(Real) +
+           fluidBefore.capacity() * sizeof(std::uint32_t);
   }
   /// Whether the stencil of a cell holds any fluid particle: boundary
   /// particles without one have zero rates and need no pair loop.
@@ -121,26 +125,33 @@ struct Packed {
   }
 };
 
-/// Copies the stencil of `cell` into the buffer and pads it to a multiple
-/// of kSimdPad with massless far-away entries. Runs are short (a few cells),
-/// so each field is copied in whole 8-wide chunks (one vector move each);
-/// what a chunk writes past a run's end is overwritten by the next run.
+/// Copies the stencil of `cell` into the buffer, positions relative to
+/// `origin`, and pads it to a multiple of kSimdPad with massless far-away
+/// entries. Runs are short (a few cells), so each field is copied in whole
+/// kSimdPad-wide chunks (one vector move each); what a chunk writes past a
+/// run's end is overwritten by the next run.
 template <int D>
 void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t cell,
-                const Packed<D>& P, bool thermo) {
+                const Packed<D>& P, const double* origin, bool thermo) {
   std::size_t total = 0;
   grid.forEachStencilRun(cell, kReach, [&](std::uint32_t b, std::uint32_t e) { total += e - b; });
   B.ensure(total + 2 * kSimdPad);
-  auto copy = [](double* __restrict dst, const double* __restrict src, std::size_t len) {
+  auto copy = [](Real* __restrict dst, const Real* __restrict src, std::size_t len) {
     for (std::size_t k = 0; k < len; k += kSimdPad)
 #pragma omp simd
       for (int l = 0; l < kSimdPad; ++l) dst[k + l] = src[k + l];
+  };
+  auto copyRelative = [](Real* __restrict dst, const double* __restrict src, double o,
+                         std::size_t len) {
+    for (std::size_t k = 0; k < len; k += kSimdPad)
+#pragma omp simd
+      for (int l = 0; l < kSimdPad; ++l) dst[k + l] = Real(src[k + l] - o);
   };
   std::size_t n = 0;
   grid.forEachStencilRun(cell, kReach, [&](std::uint32_t b, std::uint32_t e) {
     const std::size_t len = e - b;
     for (int d = 0; d < D; ++d) {
-      copy(B.x[d].data() + n, P.x[d].data() + b, len);
+      copyRelative(B.x[d].data() + n, P.x[d].data() + b, origin[d], len);
       copy(B.v[d].data() + n, P.v[d].data() + b, len);
     }
     copy(B.m.data() + n, P.m.data() + b, len);
@@ -156,62 +167,67 @@ void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t cell
   for (std::size_t k = n; k < padded; ++k) {
     for (int d = 0; d < D; ++d) {
       B.x[d][k] = kFar;
-      B.v[d][k] = 0.0;
+      B.v[d][k] = 0;
     }
-    B.rho[k] = 1.0;
-    B.prho2[k] = 0.0;
-    B.c[k] = 0.0;
-    B.m[k] = 0.0;
-    B.fluid[k] = 0.0;
+    B.rho[k] = 1;
+    B.prho2[k] = B.c[k] = B.m[k] = B.fluid[k] = 0;
   }
   B.n = padded;
 }
 
+/// The target particle of a pair loop, in the loops' precision, its
+/// position relative to the buffer's origin.
+template <int D>
+struct Target {
+  Real x[3] = {0, 0, 0}, v[3] = {0, 0, 0};
+  Real rho = 1, prho2 = 0, c = 0;
+};
+
 /// Momentum (5) with artificial viscosity (6)-(7), laminar viscosity
-/// (Morris et al. 1997) and continuity for one fluid particle i over the
+/// (Morris et al. 1997) and continuity for one fluid particle over the
 /// buffer. Returns the max |mu_ij| for the time-step limit.
 template <int D, class K>
-double fluidRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B,
-                  const double* xi, const double* vi, double rhoi, double prho2i, double ci,
-                  double* acc, double& drho) {
-  const double* bx = B.x[0].data();
-  const double* by = B.x[1].data();
-  const double* bz = D == 3 ? B.x[2].data() : nullptr;
-  const double* bvx = B.v[0].data();
-  const double* bvy = B.v[1].data();
-  const double* bvz = D == 3 ? B.v[2].data() : nullptr;
-  const double* brho = B.rho.data();
-  const double* bp = B.prho2.data();
-  const double* bc = B.c.data();
-  const double* bm = B.m.data();
-  const double x0 = xi[0], x1 = xi[1], x2 = D == 3 ? xi[2] : 0.0;
-  const double v0 = vi[0], v1 = vi[1], v2 = D == 3 ? vi[2] : 0.0;
-  const double visc_i = pc.visc2 / rhoi;
-  double ax = 0.0, ay = 0.0, az = 0.0, dr = 0.0, mm = 0.0;
+Real fluidRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B, const Target<D> ti,
+                double* acc, double& drho) {
+  const Real* bx = B.x[0].data();
+  const Real* by = B.x[1].data();
+  const Real* bz = D == 3 ? B.x[2].data() : nullptr;
+  const Real* bvx = B.v[0].data();
+  const Real* bvy = B.v[1].data();
+  const Real* bvz = D == 3 ? B.v[2].data() : nullptr;
+  const Real* brho = B.rho.data();
+  const Real* bp = B.prho2.data();
+  const Real* bc = B.c.data();
+  const Real* bm = B.m.data();
+  const Real x0 = ti.x[0], x1 = ti.x[1], x2 = ti.x[2];
+  const Real v0 = ti.v[0], v1 = ti.v[1], v2 = ti.v[2];
+  const Real rhoi = ti.rho, prho2i = ti.prho2, ci = ti.c;
+  const Real visc_i = pc.visc2 / rhoi;
+  Real ax = 0, ay = 0, az = 0, dr = 0, mm = 0;
   const std::size_t n = B.n;
 #pragma omp simd reduction(+ : ax, ay, az, dr) reduction(max : mm)
   for (std::size_t j = 0; j < n; ++j) {
-    const double dx = x0 - bx[j];
-    const double dy = x1 - by[j];
-    const double dz = D == 3 ? x2 - bz[j] : 0.0;
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    const double r = std::sqrt(r2);
-    const double F = r2 < pc.supp2 ? kern.F(r) : 0.0;
-    const double ux = v0 - bvx[j];
-    const double uy = v1 - bvy[j];
-    const double uz = D == 3 ? v2 - bvz[j] : 0.0;
-    const double vdx = ux * dx + uy * dy + uz * dz;
-    const double inv = 1.0 / (r2 + pc.eta2);
-    const double mu = avMu(pc.h, vdx, r2);
-    const double pi = avPi(pc.q1, pc.q2, mu, vdx, 0.5 * (ci + bc[j]), 0.5 * (rhoi + brho[j]));
-    const double mF = bm[j] * F;
-    const double s = mF * (prho2i + bp[j] + pi);
-    const double lam = mF * visc_i / brho[j] * r2 * inv;
+    const Real dx = x0 - bx[j];
+    const Real dy = x1 - by[j];
+    const Real dz = D == 3 ? x2 - bz[j] : Real(0);
+    const Real r2 = dx * dx + dy * dy + dz * dz;
+    const Real r = std::sqrt(r2);
+    const Real F = r2 < pc.supp2 ? kern.F(r) : Real(0);
+    const Real ux = v0 - bvx[j];
+    const Real uy = v1 - bvy[j];
+    const Real uz = D == 3 ? v2 - bvz[j] : Real(0);
+    const Real vdx = ux * dx + uy * dy + uz * dz;
+    const Real inv = Real(1) / (r2 + pc.eta2);
+    const Real mu = avMu(pc.h, vdx, r2);
+    const Real pi = avPi(pc.q1, pc.q2, mu, vdx, Real(0.5) * (ci + bc[j]), Real(0.5) * (rhoi + brho[j]));
+    const Real mF = bm[j] * F;
+    const Real s = mF * (prho2i + bp[j] + pi);
+    const Real lam = mF * visc_i / brho[j] * r2 * inv;
     dr += mF * vdx;
     ax += lam * ux - s * dx;
     ay += lam * uy - s * dy;
     az += lam * uz - s * dz;
-    const double amu = F != 0.0 ? std::abs(mu) : 0.0;
+    const Real amu = F != Real(0) ? std::abs(mu) : Real(0);
     mm = amu > mm ? amu : mm;
   }
   acc[0] = ax;
@@ -224,30 +240,29 @@ double fluidRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B,
 /// Continuity, drho_i/dt = sum_j m_j (v_i - v_j) . grad W_ij; a boundary
 /// particle (FluidOnly) sums over fluid neighbours only.
 template <int D, bool FluidOnly, class K>
-double densityRate(const K kern, const PairConsts pc, const NeighborBuffer<D>& B,
-                   const double* xi, const double* vi) {
-  const double* bx = B.x[0].data();
-  const double* by = B.x[1].data();
-  const double* bz = D == 3 ? B.x[2].data() : nullptr;
-  const double* bvx = B.v[0].data();
-  const double* bvy = B.v[1].data();
-  const double* bvz = D == 3 ? B.v[2].data() : nullptr;
-  const double* bm = B.m.data();
-  const double* bf = B.fluid.data();
-  const double x0 = xi[0], x1 = xi[1], x2 = D == 3 ? xi[2] : 0.0;
-  const double v0 = vi[0], v1 = vi[1], v2 = D == 3 ? vi[2] : 0.0;
-  double dr = 0.0;
+double densityRate(const K kern, const PairConsts pc, const NeighborBuffer<D>& B, const Target<D> ti) {
+  const Real* bx = B.x[0].data();
+  const Real* by = B.x[1].data();
+  const Real* bz = D == 3 ? B.x[2].data() : nullptr;
+  const Real* bvx = B.v[0].data();
+  const Real* bvy = B.v[1].data();
+  const Real* bvz = D == 3 ? B.v[2].data() : nullptr;
+  const Real* bm = B.m.data();
+  const Real* bf = B.fluid.data();
+  const Real x0 = ti.x[0], x1 = ti.x[1], x2 = ti.x[2];
+  const Real v0 = ti.v[0], v1 = ti.v[1], v2 = ti.v[2];
+  Real dr = 0;
   const std::size_t n = B.n;
 #pragma omp simd reduction(+ : dr)
   for (std::size_t j = 0; j < n; ++j) {
-    const double dx = x0 - bx[j];
-    const double dy = x1 - by[j];
-    const double dz = D == 3 ? x2 - bz[j] : 0.0;
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    const double r = std::sqrt(r2);
-    const double F = r2 < pc.supp2 ? kern.F(r) : 0.0;
-    const double vdx = (v0 - bvx[j]) * dx + (v1 - bvy[j]) * dy +
-                       (D == 3 ? (v2 - bvz[j]) * dz : 0.0);
+    const Real dx = x0 - bx[j];
+    const Real dy = x1 - by[j];
+    const Real dz = D == 3 ? x2 - bz[j] : Real(0);
+    const Real r2 = dx * dx + dy * dy + dz * dz;
+    const Real r = std::sqrt(r2);
+    const Real F = r2 < pc.supp2 ? kern.F(r) : Real(0);
+    const Real vdx = (v0 - bvx[j]) * dx + (v1 - bvy[j]) * dy +
+                     (D == 3 ? (v2 - bvz[j]) * dz : Real(0));
     dr += (FluidOnly ? bm[j] * bf[j] : bm[j]) * F * vdx;
   }
   return dr;
@@ -256,26 +271,26 @@ double densityRate(const K kern, const PairConsts pc, const NeighborBuffer<D>& B
 /// Shepard filter, eqs. (3)-(4): rho_i = sum m_j W_ij / sum (m_j / rho_j) W_ij.
 template <int D, class K>
 double shepardDensity(const K kern, const PairConsts pc, const NeighborBuffer<D>& B,
-                      const double* xi) {
-  const double* bx = B.x[0].data();
-  const double* by = B.x[1].data();
-  const double* bz = D == 3 ? B.x[2].data() : nullptr;
-  const double* bm = B.m.data();
-  const double* brho = B.rho.data();
-  const double x0 = xi[0], x1 = xi[1], x2 = D == 3 ? xi[2] : 0.0;
-  double num = 0.0, den = 0.0;
+                      const Target<D> ti) {
+  const Real* bx = B.x[0].data();
+  const Real* by = B.x[1].data();
+  const Real* bz = D == 3 ? B.x[2].data() : nullptr;
+  const Real* bm = B.m.data();
+  const Real* brho = B.rho.data();
+  const Real x0 = ti.x[0], x1 = ti.x[1], x2 = ti.x[2];
+  Real num = 0, den = 0;
   const std::size_t n = B.n;
 #pragma omp simd reduction(+ : num, den)
   for (std::size_t j = 0; j < n; ++j) {
-    const double dx = x0 - bx[j];
-    const double dy = x1 - by[j];
-    const double dz = D == 3 ? x2 - bz[j] : 0.0;
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    const double w = r2 < pc.supp2 ? kern.W(std::sqrt(r2)) : 0.0;
+    const Real dx = x0 - bx[j];
+    const Real dy = x1 - by[j];
+    const Real dz = D == 3 ? x2 - bz[j] : Real(0);
+    const Real r2 = dx * dx + dy * dy + dz * dz;
+    const Real w = r2 < pc.supp2 ? kern.W(std::sqrt(r2)) : Real(0);
     num += bm[j] * w;
     den += bm[j] / brho[j] * w;
   }
-  return num / den;
+  return double(num) / double(den);
 }
 
 }  // namespace
@@ -292,7 +307,8 @@ struct Simulation<D>::Impl {
   std::vector<std::uint32_t> order;
 
   PairConsts consts(const CaseParams& prm, double h) const {
-    return {h, 0.01 * h * h, 4.0 * h * h, prm.fluid.q1, prm.fluid.q2, 2.0 * prm.fluid.viscosity};
+    return {Real(h), Real(0.01 * h * h), Real(4.0 * h * h), Real(prm.fluid.q1), Real(prm.fluid.q2),
+            Real(2.0 * prm.fluid.viscosity)};
   }
   NeighborBuffer<D>& buffer() { return buffers[static_cast<std::size_t>(omp_get_thread_num())]; }
 };
@@ -392,9 +408,48 @@ void Simulation<D>::sortByCell() {
 namespace {
 template <int D, class Fn>
 void dispatchKernel(KernelType t, double h, Fn&& fn) {
-  if (t == KernelType::CubicSpline) fn(CubicSpline<D>(h));
-  else fn(WendlandC2<D>(h));
+  if (t == KernelType::CubicSpline) fn(CubicSpline<D, Real>(h));
+  else fn(WendlandC2<D, Real>(h));
 }
+}  // namespace
+
+namespace {
+
+/// Inside a parallel region: calls fn(cell, begin, end) for the non-empty
+/// cells, shared among the threads (each particle's result depends only on
+/// its own cell's buffer, so the split does not change any bit).
+template <int D, class Fn>
+void forEachCell(const CellGrid<D>& grid, Fn&& fn) {
+  const std::int64_t ncells = grid.cellCount();
+#pragma omp for schedule(dynamic, 64)
+  for (std::int64_t cell = 0; cell < ncells; ++cell) {
+    const std::uint32_t b = grid.cellStart(cell), e = grid.cellStart(cell + 1);
+    if (b != e) fn(cell, b, e);
+  }
+}
+
+/// Particle i as a pair-loop target, its position relative to `origin`.
+template <int D>
+Target<D> target(const Particles<D>& P, const Packed<D>& K, std::uint32_t i, const double* origin) {
+  Target<D> t;
+  for (int d = 0; d < D; ++d) {
+    t.x[d] = Real(P.x[d][i] - origin[d]);
+    t.v[d] = K.v[d][i];
+  }
+  t.rho = K.rho[i];
+  t.prho2 = K.prho2[i];
+  t.c = K.c[i];
+  return t;
+}
+
+/// The buffer origin of a cell: its first particle.
+template <int D>
+std::array<double, D> originOf(const Particles<D>& P, std::uint32_t first) {
+  std::array<double, D> o;
+  for (int d = 0; d < D; ++d) o[d] = P.x[d][first];
+  return o;
+}
+
 }  // namespace
 
 template <int D>
@@ -416,44 +471,35 @@ void Simulation<D>::computeRates() {
   double cmax = 0.0, mumax = 0.0, amax2 = 0.0;
   I.packed.pack(pts_, I.prho2, I.c);
   dispatchKernel<D>(params_.numerics.kernel, h_, [&](const auto& kern) {
-    const std::int64_t ncells = grid_.cellCount();
 #pragma omp parallel reduction(max : cmax, mumax, amax2)
     {
       NeighborBuffer<D>& B = I.buffer();
-#pragma omp for schedule(dynamic, 64)
-      for (std::int64_t cell = 0; cell < ncells; ++cell) {
-        const std::uint32_t b = grid_.cellStart(cell), e = grid_.cellStart(cell + 1);
-        if (b == e) continue;
+      forEachCell<D>(grid_, [&](std::int64_t cell, std::uint32_t b, std::uint32_t e) {
         if (I.packed.fluidBefore[e] == I.packed.fluidBefore[b] && !I.packed.fluidNear(grid_, cell)) {
           for (std::uint32_t i = b; i < e; ++i) pts_.drho[i] = 0.0;  // dry boundary
-          continue;
+          return;
         }
-        fillBuffer(B, grid_, cell, I.packed, true);
+        const auto origin = originOf(pts_, b);
+        fillBuffer(B, grid_, cell, I.packed, origin.data(), true);
         for (std::uint32_t i = b; i < e; ++i) {
-          double xi[D], vi[D];
-          for (int d = 0; d < D; ++d) {
-            xi[d] = pts_.x[d][i];
-            vi[d] = pts_.v[d][i];
-          }
+          const Target<D> ti = target(pts_, I.packed, i, origin.data());
           cmax = std::max(cmax, I.c[i]);
-          if (pts_.isFluid(i)) {
-            double acc[D], dr;
-            const double mu =
-                fluidRates<D>(kern, pc, B, xi, vi, pts_.rho[i], I.prho2[i], I.c[i], acc, dr);
-            double a2 = 0.0;
-            for (int d = 0; d < D; ++d) {
-              acc[d] += g[d];
-              pts_.a[d][i] = acc[d];
-              a2 += acc[d] * acc[d];
-            }
-            pts_.drho[i] = dr;
-            mumax = std::max(mumax, mu);
-            amax2 = std::max(amax2, a2);
-          } else {
-            pts_.drho[i] = densityRate<D, true>(kern, pc, B, xi, vi);
+          if (!pts_.isFluid(i)) {
+            pts_.drho[i] = densityRate<D, true>(kern, pc, B, ti);
+            continue;
           }
+          double acc[D], dr;
+          mumax = std::max(mumax, double(fluidRates<D>(kern, pc, B, ti, acc, dr)));
+          double a2 = 0.0;
+          for (int d = 0; d < D; ++d) {
+            acc[d] += g[d];
+            pts_.a[d][i] = acc[d];
+            a2 += acc[d] * acc[d];
+          }
+          pts_.drho[i] = dr;
+          amax2 = std::max(amax2, a2);
         }
-      }
+      });
     }
   });
   const double cfl = params_.numerics.cfl;
@@ -471,29 +517,22 @@ void Simulation<D>::computeDensityRates() {
   const PairConsts pc = I.consts(params_, h_);
   I.packed.pack(pts_, I.prho2, I.c);
   dispatchKernel<D>(params_.numerics.kernel, h_, [&](const auto& kern) {
-    const std::int64_t ncells = grid_.cellCount();
 #pragma omp parallel
     {
       NeighborBuffer<D>& B = I.buffer();
-#pragma omp for schedule(dynamic, 64)
-      for (std::int64_t cell = 0; cell < ncells; ++cell) {
-        const std::uint32_t b = grid_.cellStart(cell), e = grid_.cellStart(cell + 1);
-        if (b == e) continue;
+      forEachCell<D>(grid_, [&](std::int64_t cell, std::uint32_t b, std::uint32_t e) {
         if (I.packed.fluidBefore[e] == I.packed.fluidBefore[b] && !I.packed.fluidNear(grid_, cell)) {
           for (std::uint32_t i = b; i < e; ++i) pts_.drho[i] = 0.0;  // dry boundary
-          continue;
+          return;
         }
-        fillBuffer(B, grid_, cell, I.packed, false);
+        const auto origin = originOf(pts_, b);
+        fillBuffer(B, grid_, cell, I.packed, origin.data(), false);
         for (std::uint32_t i = b; i < e; ++i) {
-          double xi[D], vi[D];
-          for (int d = 0; d < D; ++d) {
-            xi[d] = pts_.x[d][i];
-            vi[d] = pts_.v[d][i];
-          }
-          pts_.drho[i] = pts_.isFluid(i) ? densityRate<D, false>(kern, pc, B, xi, vi)
-                                         : densityRate<D, true>(kern, pc, B, xi, vi);
+          const Target<D> ti = target(pts_, I.packed, i, origin.data());
+          pts_.drho[i] = pts_.isFluid(i) ? densityRate<D, false>(kern, pc, B, ti)
+                                         : densityRate<D, true>(kern, pc, B, ti);
         }
-      }
+      });
     }
   });
 }
@@ -505,24 +544,17 @@ void Simulation<D>::applyShepardFilter() {
   const PairConsts pc = I.consts(params_, h_);
   I.packed.pack(pts_, I.prho2, I.c);
   dispatchKernel<D>(params_.numerics.kernel, h_, [&](const auto& kern) {
-    const std::int64_t ncells = grid_.cellCount();
 #pragma omp parallel
     {
       NeighborBuffer<D>& B = I.buffer();
-#pragma omp for schedule(dynamic, 64)
-      for (std::int64_t cell = 0; cell < ncells; ++cell) {
-        const std::uint32_t b = grid_.cellStart(cell), e = grid_.cellStart(cell + 1);
-        bool anyFluid = false;
-        for (std::uint32_t i = b; i < e && !anyFluid; ++i) anyFluid = pts_.isFluid(i);
-        if (!anyFluid) continue;
-        fillBuffer(B, grid_, cell, I.packed, false);
-        for (std::uint32_t i = b; i < e; ++i) {
-          if (!pts_.isFluid(i)) continue;
-          double xi[D];
-          for (int d = 0; d < D; ++d) xi[d] = pts_.x[d][i];
-          I.scratch[i] = shepardDensity<D>(kern, pc, B, xi);
-        }
-      }
+      forEachCell<D>(grid_, [&](std::int64_t cell, std::uint32_t b, std::uint32_t e) {
+        if (I.packed.fluidBefore[e] == I.packed.fluidBefore[b]) return;  // no fluid to filter
+        const auto origin = originOf(pts_, b);
+        fillBuffer(B, grid_, cell, I.packed, origin.data(), false);
+        for (std::uint32_t i = b; i < e; ++i)
+          if (pts_.isFluid(i))
+            I.scratch[i] = shepardDensity<D>(kern, pc, B, target(pts_, I.packed, i, origin.data()));
+      });
     }
   });
   pts_.rho.swap(I.scratch);
@@ -597,6 +629,7 @@ std::size_t Simulation<D>::bytes() const {
   std::size_t b = pts_.bytes() + grid_.bytes();
   const Impl& I = *impl_;
   for (const auto& B : I.buffers) b += B.bytes();
+  b += I.packed.bytes() + I.drhoLeft.capacity() * sizeof(double);
   b += (I.p.capacity() + I.prho2.capacity() + I.c.capacity() + I.scratch.capacity()) *
        sizeof(double);
   b += I.scratch64.capacity() * 8 + I.scratch32.capacity() * 4 + I.order.capacity() * 4;

@@ -28,10 +28,10 @@ void momentumConserved(sph::KernelType k) {
     }
   ASSERT_GT(scale, 0.0);
   // Each pair contributes equal and opposite terms (pressure, artificial and
-  // laminar viscosity are antisymmetric in i, j), so the sum is round-off:
-  // N * eps relative to the sum of magnitudes.
-  for (int d = 0; d < D; ++d)
-    EXPECT_LT(std::abs(total[d]), 1e-13 * scale * static_cast<double>(P.size())) << "axis " << d;
+  // laminar viscosity are antisymmetric in i, j), so the sum is round-off.
+  // The pair terms are evaluated in single precision (eps = 6e-8), each
+  // particle's sum over ~30-100 neighbours: a few 1e-6 of the magnitudes.
+  for (int d = 0; d < D; ++d) EXPECT_LT(std::abs(total[d]), 1e-5 * scale) << "axis " << d;
 }
 
 TEST(Momentum, PairForcesConserveMomentum2D) { momentumConserved<2>(sph::KernelType::CubicSpline); }

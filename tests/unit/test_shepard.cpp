@@ -16,8 +16,9 @@ void uniformFieldIsKept(sph::KernelType k) {
   sph::Simulation<D> sim(sphtest::params(D, 0.05, k), P);
   sim.applyShepardFilter();
   // sum m W / sum (m/rho) W = rho when every m and rho are equal, at any
-  // positions (edges included): round-off only.
-  for (double r : sim.particles().rho) EXPECT_NEAR(r, 1003.0, 1e-12 * 1003.0);
+  // positions (edges included): round-off only. The pair loops run in single
+  // precision: each sum of <= 100 terms is good to ~100 eps_float = 6e-6.
+  for (double r : sim.particles().rho) EXPECT_NEAR(r, 1003.0, 1e-5 * 1003.0);
 }
 
 TEST(Shepard, KeepsUniformField2D) { uniformFieldIsKept<2>(sph::KernelType::CubicSpline); }
