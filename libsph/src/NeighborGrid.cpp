@@ -72,6 +72,11 @@ void CellGrid<D>::sort(const std::array<std::vector<double>, D>& x,
   std::vector<std::uint32_t>& next = scratchNext_;
   next.assign(start_.begin(), start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) order[next[cellIds_[i]]++] = static_cast<std::uint32_t>(i);
+  active_.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t c = cellIds_[order[k]];
+    if (active_.empty() || active_.back() != c) active_.push_back(c);
+  }
 }
 
 template class CellGrid<2>;

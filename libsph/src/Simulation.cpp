@@ -33,7 +33,13 @@ namespace {
 using Real = float;
 
 constexpr int kSimdPad = 16;     // buffers are padded to a multiple of this
-constexpr int kReach = 2;        // cells of size h: 2h is two cells away
+/// Cells per kernel support 2h: cells of size 2h / kReach, stencils of
+/// (2 kReach + 1)^D cells. Measured on the bench cases (2 threads): in 3D
+/// cells of size h (5x5x5) beat 2h by 7 %; in 2D cells of size 2h (3x3)
+/// beat h by 1.6x, since a cell of size h holds only ~2 particles there and
+/// the buffer fill is then paid for too few targets.
+template <int D>
+constexpr int kReach = D == 2 ? 1 : 2;
 constexpr Real kFar = 1e15f;     // relative position of padding entries: never a neighbour
 
 /// Neighbour data of one target cell's stencil, copied once into contiguous
@@ -118,7 +124,7 @@ struct Packed {
   /// particles without one have zero rates and need no pair loop.
   bool fluidNear(const CellGrid<D>& grid, std::int64_t cell) const {
     bool any = false;
-    grid.forEachStencilRun(cell, kReach, [&](std::uint32_t b, std::uint32_t e) {
+    grid.forEachStencilRun(cell, kReach<D>, [&](std::uint32_t b, std::uint32_t e) {
       any = any || fluidBefore[e] != fluidBefore[b];
     });
     return any;
@@ -134,7 +140,7 @@ template <int D>
 void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t cell,
                 const Packed<D>& P, const double* origin, bool thermo) {
   std::size_t total = 0;
-  grid.forEachStencilRun(cell, kReach, [&](std::uint32_t b, std::uint32_t e) { total += e - b; });
+  grid.forEachStencilRun(cell, kReach<D>, [&](std::uint32_t b, std::uint32_t e) { total += e - b; });
   B.ensure(total + 2 * kSimdPad);
   auto copy = [](Real* __restrict dst, const Real* __restrict src, std::size_t len) {
     for (std::size_t k = 0; k < len; k += kSimdPad)
@@ -148,7 +154,7 @@ void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t cell
       for (int l = 0; l < kSimdPad; ++l) dst[k + l] = Real(src[k + l] - o);
   };
   std::size_t n = 0;
-  grid.forEachStencilRun(cell, kReach, [&](std::uint32_t b, std::uint32_t e) {
+  grid.forEachStencilRun(cell, kReach<D>, [&](std::uint32_t b, std::uint32_t e) {
     const std::size_t len = e - b;
     for (int d = 0; d < D; ++d) {
       copyRelative(B.x[d].data() + n, P.x[d].data() + b, origin[d], len);
@@ -339,7 +345,7 @@ void Simulation<D>::init() {
   h_ = params_.numerics.h_factor * params_.numerics.spacing;
   domain_ = params_.domain ? *params_.domain : defaultDomain<D>(pts_, h_);
   if (pts_.size() == 0) throw Error("simulation: the case creates no particles");
-  grid_ = CellGrid<D>(domain_, h_);
+  grid_ = CellGrid<D>(domain_, 2.0 * h_ / kReach<D>);
   for (std::size_t i = 0; i < pts_.size(); ++i) {
     std::array<double, D> pos;
     for (int d = 0; d < D; ++d) pos[d] = pts_.x[d][i];
@@ -416,15 +422,16 @@ void dispatchKernel(KernelType t, double h, Fn&& fn) {
 namespace {
 
 /// Inside a parallel region: calls fn(cell, begin, end) for the non-empty
-/// cells, shared among the threads (each particle's result depends only on
+/// cells, shared among the threads in small dynamic chunks (each particle's result depends only on
 /// its own cell's buffer, so the split does not change any bit).
 template <int D, class Fn>
 void forEachCell(const CellGrid<D>& grid, Fn&& fn) {
-  const std::int64_t ncells = grid.cellCount();
+  const auto& active = grid.activeCells();
+  const std::int64_t n = static_cast<std::int64_t>(active.size());
 #pragma omp for schedule(dynamic, 64)
-  for (std::int64_t cell = 0; cell < ncells; ++cell) {
-    const std::uint32_t b = grid.cellStart(cell), e = grid.cellStart(cell + 1);
-    if (b != e) fn(cell, b, e);
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::int64_t cell = active[static_cast<std::size_t>(k)];
+    fn(cell, grid.cellStart(cell), grid.cellStart(cell + 1));
   }
 }
 

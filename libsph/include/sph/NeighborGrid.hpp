@@ -28,6 +28,8 @@ public:
   void sort(const std::array<std::vector<double>, D>& x, std::vector<std::uint32_t>& order);
 
   std::int64_t cellCount() const { return ncells_; }
+  /// The cells holding particles, in increasing order (set by sort()).
+  const std::vector<std::uint32_t>& activeCells() const { return active_; }
   const std::array<int, D>& dims() const { return dims_; }
   double cellSize() const { return cell_; }
   std::uint32_t cellStart(std::int64_t c) const { return start_[c]; }
@@ -89,7 +91,8 @@ public:
   }
 
   std::size_t bytes() const {
-    return start_.capacity() * sizeof(std::uint32_t) + cellIds_.capacity() * sizeof(std::uint32_t);
+    return (start_.capacity() + cellIds_.capacity() + scratchNext_.capacity() + active_.capacity()) *
+           sizeof(std::uint32_t);
   }
 
 private:
@@ -100,6 +103,7 @@ private:
   std::vector<std::uint32_t> start_;    // ncells + 1
   std::vector<std::uint32_t> cellIds_;  // scratch: cell of each particle
   std::vector<std::uint32_t> scratchNext_;
+  std::vector<std::uint32_t> active_;
 };
 
 }  // namespace sph
