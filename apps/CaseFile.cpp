@@ -518,6 +518,8 @@ void Reader::readGates(const Table& top, sph::CaseParams& p) const {
         motion.value_or(0) == 0 ? sph::GateSpec::Motion::Remove : sph::GateSpec::Motion::Lift;
     if (g.motion == sph::GateSpec::Motion::Remove) {
       forbid(t, "speed", "only allowed when motion = \"lift\", not with motion = \"remove\"");
+      forbid(t, "start_time",
+             "only allowed when motion = \"lift\" (a removed gate is gone at t = 0)");
     } else {
       g.speed = requiredNumber(t, "speed", kPositive,
                                "lift speed [m/s], required when motion = \"lift\"");

@@ -148,8 +148,9 @@ template <int D>
 void benchD(sph::CaseParams params, const BenchOptions& opt) {
   std::vector<double> spacings = opt.spacings;
   if (spacings.empty()) spacings.push_back(params.numerics.spacing);
-  fmt::print("{:>10} {:>9} {:>8} {:>7} {:>14} {:>12} {:>10}\n", "particles", "spacing", "threads",
-             "steps", "p-steps/s", "ns/p-step", "B/particle");
+  fmt::print("{:>10} {:>9} {:>9} {:>8} {:>6} {:>12} {:>10} {:>16} {:>11}\n", "particles", "fluid",
+             "spacing", "threads", "steps", "p-steps/s", "ns/p-step", "ns/fluid-p-step",
+             "B/particle");
   for (double dp : spacings) {
     params.numerics.spacing = dp;
     for (int th : opt.threads) {
@@ -164,9 +165,11 @@ void benchD(sph::CaseParams params, const BenchOptions& opt) {
         rates.push_back(static_cast<double>(sim.particles().size()) * opt.steps / s);
       }
       const double rate = median<D>(rates);
-      fmt::print("{:>10} {:>9.4g} {:>8} {:>7} {:>14.4g} {:>12.1f} {:>10.0f}\n",
-                 sim.particles().size(), dp, th, opt.steps, rate, 1e9 / rate,
-                 static_cast<double>(sim.bytes()) / static_cast<double>(sim.particles().size()));
+      const double np = static_cast<double>(sim.particles().size());
+      const double nf = static_cast<double>(sim.diagnostics().fluid_particles);
+      fmt::print("{:>10} {:>9} {:>9.4g} {:>8} {:>6} {:>12.4g} {:>10.1f} {:>16.1f} {:>11.0f}\n",
+                 sim.particles().size(), sim.diagnostics().fluid_particles, dp, th, opt.steps, rate,
+                 1e9 / rate, 1e9 / rate * np / nf, static_cast<double>(sim.bytes()) / np);
       std::fflush(stdout);
     }
   }

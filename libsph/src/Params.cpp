@@ -40,7 +40,7 @@ void validate(const CaseParams& p) {
   for (const auto& b : p.fluid_blocks) checkBox(b.box, p.dimension, "fluid_block");
   for (const auto& w : p.walls) {
     checkBox(w.box, p.dimension, "wall");
-    require(w.layers >= 1, "wall.layers must be >= 1");
+    require(w.layers >= 1 && w.layers <= 10, "wall.layers must be in [1, 10]");
   }
   for (const auto& g : p.gates) {
     checkBox(g.box, p.dimension, "gate");
@@ -48,6 +48,12 @@ void validate(const CaseParams& p) {
     require(g.start_time >= 0.0, "gate.start_time must be >= 0");
   }
   if (p.domain) checkBox(*p.domain, p.dimension, "domain");
+  for (std::size_t k = 0; k < p.probes.size(); ++k) {
+    require(!p.probes[k].name.empty(), "probe: every probe needs a name");
+    for (std::size_t j = 0; j < k; ++j)
+      require(p.probes[j].name != p.probes[k].name, "probe: duplicate name '" + p.probes[k].name + "'");
+    require(p.probes[k].min_height >= 0.0, "probe.min_height must be >= 0");
+  }
   require(p.output.frame_interval >= 0.0 && p.output.probe_interval >= 0.0,
           "output intervals must be >= 0");
 }

@@ -608,6 +608,9 @@ TEST(CaseFile, SpeedOnRemoveGate) {
   const std::string bad =
       appended(kMinimal2D, "[[gate]]\nmin = [0, 0]\nmax = [2, 1]\nmotion = \"lift\"\nspeed = 0\n");
   EXPECT_CONTAINS(errorOf(bad), "key 'gate[0].speed': must be > 0, got 0");
+  const std::string late =
+      appended(kMinimal2D, "[[gate]]\nmin = [0, 0]\nmax = [2, 1]\nstart_time = 0.5\n");
+  EXPECT_CONTAINS(errorOf(late), "key 'gate[0].start_time': only allowed when motion = \"lift\"");
 }
 
 TEST(CaseFile, ProbeKeysDependOnType) {

@@ -96,6 +96,9 @@ struct CaseParams {
   int dimension = 2;
   FluidParams fluid;
   NumericsParams numerics;
+  /// [m/s^2]; the vertical axis is the last one (y in 2D, z in 3D). The
+  /// case reader sets the default by dimension; code that fills CaseParams
+  /// itself must set it for 3D.
   std::array<double, 3> gravity{0.0, -9.81, 0.0};
   std::vector<FluidBlock> fluid_blocks;
   std::vector<WallSpec> walls;
