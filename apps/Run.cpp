@@ -1,13 +1,12 @@
 #include "Run.hpp"
 
+#include <fmt/format.h>
+#include <omp.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-
-#include <fmt/format.h>
-#include <omp.h>
-
 #include <sph/Error.hpp>
 #include <sph/Probes.hpp>
 #include <sph/Simulation.hpp>
@@ -42,17 +41,19 @@ void report(const sph::Simulation<D>& sim) {
              P.size() - dg.fluid_particles, P.size());
   fmt::print("kernel    {}, dp = {:g} m, h = {:g} m ({:g} dp), support 2h\n",
              kernelName(p.numerics.kernel), p.numerics.spacing, sim.h(), p.numerics.h_factor);
-  fmt::print("EOS       Murnaghan: rho0 = {:g} kg/m^3, gamma = {:g}, k0 = {:.6g} Pa, c0 = {:.6g} m/s\n",
-             sim.eos().rho0, sim.eos().gamma, sim.eos().k0, sim.eos().c0());
+  fmt::print(
+      "EOS       Murnaghan: rho0 = {:g} kg/m^3, gamma = {:g}, k0 = {:.6g} Pa, c0 = {:.6g} m/s\n",
+      sim.eos().rho0, sim.eos().gamma, sim.eos().k0, sim.eos().c0());
   fmt::print("viscosity artificial Q1 = {:g} (quadratic), Q2 = {:g} (linear); dynamic {:g} Pa s\n",
              p.fluid.q1, p.fluid.q2, p.fluid.viscosity);
   fmt::print("Shepard   {}\n", p.numerics.shepard_every > 0
                                    ? fmt::format("every {} steps", p.numerics.shepard_every)
                                    : std::string("off"));
   const auto& L = sim.dtLimits();
-  fmt::print("dt        {:.4g} s at start, limited by {} (sound {:.3g}, force {:.3g}, viscous {:.3g}); "
-             "CFL {:g}\n",
-             L.dt(), L.limiting(), L.sound, L.force, L.viscous, p.numerics.cfl);
+  fmt::print(
+      "dt        {:.4g} s at start, limited by {} (sound {:.3g}, force {:.3g}, viscous {:.3g}); "
+      "CFL {:g}\n",
+      L.dt(), L.limiting(), L.sound, L.force, L.viscous, p.numerics.cfl);
   std::string lo, hi;
   for (int d = 0; d < D; ++d) {
     lo += fmt::format("{}{:g}", d ? ", " : "", dom.min[d]);
@@ -117,8 +118,10 @@ void runD(const sph::CaseParams& params, const RunOptions& opt) {
       const double elapsed = std::chrono::duration<double>(now - start).count();
       const double rate = static_cast<double>(sim.steps() - lastSteps) / since;
       const double eta = elapsed * (tEnd - sim.time()) / std::max(sim.time(), 1e-300);
-      fmt::print("t = {:.4f}/{:g} s  dt = {:.3e} s  step {}  {:.0f} steps/s  ETA {}\n",
-                 sim.time(), tEnd, sim.nextDt(), sim.steps(), rate, duration(eta));
+      const std::size_t lost = sim.diagnostics().lost_fluid;
+      fmt::print("t = {:.4f}/{:g} s  dt = {:.3e} s  step {}  {:.0f} steps/s  ETA {}{}\n",
+                 sim.time(), tEnd, sim.nextDt(), sim.steps(), rate, duration(eta),
+                 lost ? fmt::format("  ({} fluid particles lost through the domain)", lost) : "");
       std::fflush(stdout);
       lastReport = now;
       lastSteps = sim.steps();
@@ -128,10 +131,12 @@ void runD(const sph::CaseParams& params, const RunOptions& opt) {
   frames.write(sim);
   if (pEvery != 0.0) sample();
   const auto dg = sim.diagnostics();
-  fmt::print("done      t = {:.6g} s in {} steps, wall {:.2f} s, {:.3g} particle-steps/s "
-             "({:.3g} us per particle-step)\n",
-             sim.time(), sim.steps(), wall, static_cast<double>(n) * static_cast<double>(sim.steps()) / wall,
-             1e6 * wall / (static_cast<double>(n) * static_cast<double>(sim.steps())));
+  fmt::print(
+      "done      t = {:.6g} s in {} steps, wall {:.2f} s, {:.3g} particle-steps/s "
+      "({:.3g} us per particle-step)\n",
+      sim.time(), sim.steps(), wall,
+      static_cast<double>(n) * static_cast<double>(sim.steps()) / wall,
+      1e6 * wall / (static_cast<double>(n) * static_cast<double>(sim.steps())));
   fmt::print("fluid     mass {:.9g} kg (change {:.3g}), {} particles lost through the domain\n",
              dg.fluid_mass, dg.fluid_mass - mass0, dg.lost_fluid);
   fmt::print("output    {} ({} frames){}\n", frames.collectionPath().string(), frames.frames(),
@@ -179,13 +184,17 @@ void benchD(sph::CaseParams params, const BenchOptions& opt) {
 
 void runCase(const sph::CaseParams& params, const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
-  if (params.dimension == 2) runD<2>(params, opt);
-  else runD<3>(params, opt);
+  if (params.dimension == 2)
+    runD<2>(params, opt);
+  else
+    runD<3>(params, opt);
 }
 
 void benchCase(const sph::CaseParams& params, const BenchOptions& opt) {
-  if (params.dimension == 2) benchD<2>(params, opt);
-  else benchD<3>(params, opt);
+  if (params.dimension == 2)
+    benchD<2>(params, opt);
+  else
+    benchD<3>(params, opt);
 }
 
 }  // namespace sphfsi::app

@@ -5,16 +5,16 @@
 //   sphfsi bench CASE.toml [--steps N] [--repeat R] [--threads 1,2] [--spacing DP ...]
 //
 // Exit codes: 0 success, 1 command-line error, 2 bad case file, 3 run failed.
-#include <cstdio>
-#include <filesystem>
-#include <string>
+#include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
-#include <fmt/format.h>
+#include <cstdio>
+#include <filesystem>
+#include <sph/Error.hpp>
+#include <string>
 
 #include "CaseFile.hpp"
 #include "Run.hpp"
-#include <sph/Error.hpp>
 
 namespace {
 
@@ -56,7 +56,9 @@ int main(int argc, char** argv) {
   bench->add_option("--repeat", benchOpt.repeat, "repetitions; the median is reported")
       ->check(CLI::Range(1, 1000));
   bench->add_option("--threads", benchOpt.threads, "thread counts")->delimiter(',');
-  bench->add_option("--spacing", benchOpt.spacings, "particle spacings to time (default: the case's)")
+  bench
+      ->add_option("--spacing", benchOpt.spacings,
+                   "particle spacings to time (default: the case's)")
       ->delimiter(',');
 
   try {

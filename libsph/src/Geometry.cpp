@@ -1,18 +1,14 @@
-#include <sph/Geometry.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
 #include <sph/Error.hpp>
+#include <sph/Geometry.hpp>
 
 namespace sph {
 namespace {
 
 /// Number of lattice sites of spacing dp in [lo, hi].
-long sites(double lo, double hi, double dp) {
-  return std::max(1L, std::lround((hi - lo) / dp));
-}
+long sites(double lo, double hi, double dp) { return std::max(1L, std::lround((hi - lo) / dp)); }
 
 template <int D>
 bool inside(const Box& b, const std::array<double, D>& p) {
@@ -24,8 +20,8 @@ bool inside(const Box& b, const std::array<double, D>& p) {
 /// Calls f(pos, idx) for every site min + (i + 1/2) dp with i in [lo, hi)
 /// per axis, where lo/hi are site indices relative to the box.
 template <int D, class F>
-void lattice(const Box& b, double dp, const std::array<long, D>& lo,
-             const std::array<long, D>& hi, F&& f) {
+void lattice(const Box& b, double dp, const std::array<long, D>& lo, const std::array<long, D>& hi,
+             F&& f) {
   std::array<long, D> i = lo;
   while (true) {
     std::array<double, D> pos;
@@ -92,7 +88,8 @@ Particles<D> buildParticles(const CaseParams& p, const Murnaghan& eos) {
     });
   }
   const std::size_t nfluid = P.size();
-  if (nfluid == 0) throw Error("fluid_block: the blocks hold no fluid particle (all inside walls?)");
+  if (nfluid == 0)
+    throw Error("fluid_block: the blocks hold no fluid particle (all inside walls?)");
 
   // Wall density: hydrostatic below the highest fluid top whose block lies
   // over the particle (within the kernel support), never below rho0.

@@ -1,8 +1,7 @@
-#include <sph/Error.hpp>
-#include <sph/NeighborGrid.hpp>
-
 #include <cmath>
 #include <limits>
+#include <sph/Error.hpp>
+#include <sph/NeighborGrid.hpp>
 
 namespace sph {
 

@@ -1,9 +1,7 @@
-#include <sph/Params.hpp>
-
 #include <cmath>
-#include <string>
-
 #include <sph/Error.hpp>
+#include <sph/Params.hpp>
+#include <string>
 
 namespace sph {
 namespace {
@@ -51,7 +49,8 @@ void validate(const CaseParams& p) {
   for (std::size_t k = 0; k < p.probes.size(); ++k) {
     require(!p.probes[k].name.empty(), "probe: every probe needs a name");
     for (std::size_t j = 0; j < k; ++j)
-      require(p.probes[j].name != p.probes[k].name, "probe: duplicate name '" + p.probes[k].name + "'");
+      require(p.probes[j].name != p.probes[k].name,
+              "probe: duplicate name '" + p.probes[k].name + "'");
     require(p.probes[k].min_height >= 0.0, "probe.min_height must be >= 0");
   }
   require(p.output.frame_interval >= 0.0 && p.output.probe_interval >= 0.0,

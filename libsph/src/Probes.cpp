@@ -1,11 +1,9 @@
-#include <sph/Probes.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
-
 #include <sph/Kernel.hpp>
+#include <sph/Probes.hpp>
 
 namespace sph {
 namespace {
@@ -68,8 +66,10 @@ double pressureAt(const Simulation<D>& sim, const std::array<double, D>& x) {
       den += w;
     });
   };
-  if (sim.params().numerics.kernel == KernelType::CubicSpline) accumulate(CubicSpline<D>(h));
-  else accumulate(WendlandC2<D>(h));
+  if (sim.params().numerics.kernel == KernelType::CubicSpline)
+    accumulate(CubicSpline<D>(h));
+  else
+    accumulate(WendlandC2<D>(h));
   return den > 0.0 ? num / den : std::numeric_limits<double>::quiet_NaN();
 }
 

@@ -1,15 +1,14 @@
-#include <sph/Simulation.hpp>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <omp.h>
-
 #include <sph/Error.hpp>
 #include <sph/Geometry.hpp>
 #include <sph/Kernel.hpp>
+#include <sph/Simulation.hpp>
 #include <sph/Viscosity.hpp>
+#include <string>
 
 namespace sph {
 
@@ -32,7 +31,7 @@ namespace {
 // and the time integration stay in double.
 using Real = float;
 
-constexpr int kSimdPad = 16;     // buffers are padded to a multiple of this
+constexpr int kSimdPad = 16;  // buffers are padded to a multiple of this
 /// Cells per kernel support 2h: cells of size 2h / kReach, stencils of
 /// (2 kReach + 1)^D cells. Measured on the bench cases (2 threads): in 3D
 /// cells of size h (5x5x5) beat 2h by 7 %; in 2D cells of size 2h (3x3)
@@ -40,7 +39,7 @@ constexpr int kSimdPad = 16;     // buffers are padded to a multiple of this
 /// the buffer fill is then paid for too few targets.
 template <int D>
 constexpr int kReach = D == 2 ? 1 : 2;
-constexpr Real kFar = 1e15f;     // relative position of padding entries: never a neighbour
+constexpr Real kFar = 1e15f;  // relative position of padding entries: never a neighbour
 
 /// Neighbour data of one target cell's stencil, copied once into contiguous
 /// arrays so that each target particle runs one long vectorised loop.
@@ -114,7 +113,8 @@ struct Packed {
     }
     fluidBefore.resize(n + 1);
     fluidBefore[0] = 0;
-    for (std::size_t i = 0; i < n; ++i) fluidBefore[i + 1] = fluidBefore[i] + (P.isFluid(i) ? 1u : 0u);
+    for (std::size_t i = 0; i < n; ++i)
+      fluidBefore[i + 1] = fluidBefore[i] + (P.isFluid(i) ? 1u : 0u);
   }
   std::size_t bytes() const {
     return D * x[0].capacity() * sizeof(double) + (D + 5) * rho.capacity() * sizeof(Real) +
@@ -140,7 +140,8 @@ template <int D>
 void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t cell,
                 const Packed<D>& P, const double* origin, bool thermo) {
   std::size_t total = 0;
-  grid.forEachStencilRun(cell, kReach<D>, [&](std::uint32_t b, std::uint32_t e) { total += e - b; });
+  grid.forEachStencilRun(cell, kReach<D>,
+                         [&](std::uint32_t b, std::uint32_t e) { total += e - b; });
   B.ensure(total + 2 * kSimdPad);
   auto copy = [](Real* __restrict dst, const Real* __restrict src, std::size_t len) {
     for (std::size_t k = 0; k < len; k += kSimdPad)
@@ -225,7 +226,8 @@ Real fluidRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B, c
     const Real vdx = ux * dx + uy * dy + uz * dz;
     const Real inv = Real(1) / (r2 + pc.eta2);
     const Real mu = avMu(pc.h, vdx, r2);
-    const Real pi = avPi(pc.q1, pc.q2, mu, vdx, Real(0.5) * (ci + bc[j]), Real(0.5) * (rhoi + brho[j]));
+    const Real pi =
+        avPi(pc.q1, pc.q2, mu, vdx, Real(0.5) * (ci + bc[j]), Real(0.5) * (rhoi + brho[j]));
     const Real mF = bm[j] * F;
     const Real s = mF * (prho2i + bp[j] + pi);
     const Real lam = mF * visc_i / brho[j] * r2 * inv;
@@ -246,7 +248,8 @@ Real fluidRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B, c
 /// Continuity, drho_i/dt = sum_j m_j (v_i - v_j) . grad W_ij; a boundary
 /// particle (FluidOnly) sums over fluid neighbours only.
 template <int D, bool FluidOnly, class K>
-double densityRate(const K kern, const PairConsts pc, const NeighborBuffer<D>& B, const Target<D> ti) {
+double densityRate(const K kern, const PairConsts pc, const NeighborBuffer<D>& B,
+                   const Target<D> ti) {
   const Real* bx = B.x[0].data();
   const Real* by = B.x[1].data();
   const Real* bz = D == 3 ? B.x[2].data() : nullptr;
@@ -267,8 +270,8 @@ double densityRate(const K kern, const PairConsts pc, const NeighborBuffer<D>& B
     const Real r2 = dx * dx + dy * dy + dz * dz;
     const Real r = std::sqrt(r2);
     const Real F = r2 < pc.supp2 ? kern.F(r) : Real(0);
-    const Real vdx = (v0 - bvx[j]) * dx + (v1 - bvy[j]) * dy +
-                     (D == 3 ? (v2 - bvz[j]) * dz : Real(0));
+    const Real vdx =
+        (v0 - bvx[j]) * dx + (v1 - bvy[j]) * dy + (D == 3 ? (v2 - bvz[j]) * dz : Real(0));
     dr += (FluidOnly ? bm[j] * bf[j] : bm[j]) * F * vdx;
   }
   return dr;
@@ -313,15 +316,18 @@ struct Simulation<D>::Impl {
   std::vector<std::uint32_t> order;
 
   PairConsts consts(const CaseParams& prm, double h) const {
-    return {Real(h), Real(0.01 * h * h), Real(4.0 * h * h), Real(prm.fluid.q1), Real(prm.fluid.q2),
+    return {Real(h),
+            Real(0.01 * h * h),
+            Real(4.0 * h * h),
+            Real(prm.fluid.q1),
+            Real(prm.fluid.q2),
             Real(2.0 * prm.fluid.viscosity)};
   }
   NeighborBuffer<D>& buffer() { return buffers[static_cast<std::size_t>(omp_get_thread_num())]; }
 };
 
 template <int D>
-Simulation<D>::Simulation(const CaseParams& params)
-    : params_(params), eos_(makeEos(params.fluid)) {
+Simulation<D>::Simulation(const CaseParams& params) : params_(params), eos_(makeEos(params.fluid)) {
   validate(params_);
   pts_ = buildParticles<D>(params_, eos_);
   init();
@@ -349,9 +355,12 @@ void Simulation<D>::init() {
   for (std::size_t i = 0; i < pts_.size(); ++i) {
     std::array<double, D> pos;
     for (int d = 0; d < D; ++d) pos[d] = pts_.x[d][i];
-    if (grid_.cellOf(pos) < 0)
-      throw Error("domain: a particle starts outside [domain]; enlarge it to hold every block, "
-                  "wall and gate");
+    if (grid_.cellOf(pos) < 0) {
+      std::string at;
+      for (int d = 0; d < D; ++d) at += (d ? ", " : "") + std::to_string(pos[d]);
+      throw Error("domain: a particle starts outside [domain], at (" + at +
+                  "); enlarge it to hold every block, wall and gate");
+    }
   }
   updateGates();
   sortByCell();
@@ -405,17 +414,22 @@ void Simulation<D>::sortByCell() {
   };
   pts_.forEachField([&](auto& f) {
     using T = typename std::decay_t<decltype(f)>::value_type;
-    if constexpr (std::is_same_v<T, double>) permute(f, impl_->scratch);
-    else if constexpr (std::is_same_v<T, std::int64_t>) permute(f, impl_->scratch64);
-    else permute(f, impl_->scratch32);
+    if constexpr (std::is_same_v<T, double>)
+      permute(f, impl_->scratch);
+    else if constexpr (std::is_same_v<T, std::int64_t>)
+      permute(f, impl_->scratch64);
+    else
+      permute(f, impl_->scratch32);
   });
 }
 
 namespace {
 template <int D, class Fn>
 void dispatchKernel(KernelType t, double h, Fn&& fn) {
-  if (t == KernelType::CubicSpline) fn(CubicSpline<D, Real>(h));
-  else fn(WendlandC2<D, Real>(h));
+  if (t == KernelType::CubicSpline)
+    fn(CubicSpline<D, Real>(h));
+  else
+    fn(WendlandC2<D, Real>(h));
 }
 }  // namespace
 
@@ -482,7 +496,8 @@ void Simulation<D>::computeRates() {
     {
       NeighborBuffer<D>& B = I.buffer();
       forEachCell<D>(grid_, [&](std::int64_t cell, std::uint32_t b, std::uint32_t e) {
-        if (I.packed.fluidBefore[e] == I.packed.fluidBefore[b] && !I.packed.fluidNear(grid_, cell)) {
+        if (I.packed.fluidBefore[e] == I.packed.fluidBefore[b] &&
+            !I.packed.fluidNear(grid_, cell)) {
           for (std::uint32_t i = b; i < e; ++i) pts_.drho[i] = 0.0;  // dry boundary
           return;
         }
@@ -528,7 +543,8 @@ void Simulation<D>::computeDensityRates() {
     {
       NeighborBuffer<D>& B = I.buffer();
       forEachCell<D>(grid_, [&](std::int64_t cell, std::uint32_t b, std::uint32_t e) {
-        if (I.packed.fluidBefore[e] == I.packed.fluidBefore[b] && !I.packed.fluidNear(grid_, cell)) {
+        if (I.packed.fluidBefore[e] == I.packed.fluidBefore[b] &&
+            !I.packed.fluidNear(grid_, cell)) {
           for (std::uint32_t i = b; i < e; ++i) pts_.drho[i] = 0.0;  // dry boundary
           return;
         }

@@ -1,6 +1,11 @@
 // The sphfsi command end to end: frames ParaView opens (.vtp + .pvd with the
 // simulated time), the arrays each frame carries, and the probe series.
 #include <gtest/gtest.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -8,12 +13,6 @@
 #include <regex>
 #include <set>
 #include <sstream>
-
-#include <vtkDataArray.h>
-#include <vtkNew.h>
-#include <vtkPointData.h>
-#include <vtkPolyData.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include "support/CaseRun.hpp"
 
@@ -67,14 +66,17 @@ TEST(Cli, RunWritesFramesCollectionAndProbes) {
   fs::create_directories(dir);
   std::ofstream(dir / "tiny.toml") << kCase;
   ASSERT_EQ(run("check " + (dir / "tiny.toml").string()), 0);
-  ASSERT_EQ(run("run " + (dir / "tiny.toml").string() + " --threads 2 --output " + (dir / "out").string()), 0);
+  ASSERT_EQ(run("run " + (dir / "tiny.toml").string() + " --threads 2 --output " +
+                (dir / "out").string()),
+            0);
 
   // The .pvd lists frames with increasing timestep = simulated time.
   const std::string pvd = slurp(dir / "out" / "tiny.pvd");
   std::regex entry(R"re(<DataSet timestep="([^"]+)" group="" part="0" file="([^"]+)"/>)re");
   std::vector<double> times;
   std::vector<std::string> files;
-  for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), entry); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), entry); it != std::sregex_iterator();
+       ++it) {
     times.push_back(std::stod((*it)[1]));
     files.push_back((*it)[2]);
   }

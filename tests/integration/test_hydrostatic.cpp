@@ -12,7 +12,7 @@ namespace {
 
 TEST(Hydrostatic, SettlesToHydrostaticPressure) {
   sph::CaseParams p = sphtest::shippedCase("hydrostatic2d");
-  p.numerics.spacing = 0.01;  // 20 particles over H: coarse enough for CI
+  p.numerics.spacing = 0.01;                       // 20 particles over H: coarse enough for CI
   ASSERT_FALSE(p.fluid_blocks.at(0).hydrostatic);  // the case starts out of equilibrium
   const double H = 0.2, L = 0.4, g = 9.81, rho0 = p.fluid.rho0;
   sph::Simulation<2> sim(p);
@@ -39,8 +39,9 @@ TEST(Hydrostatic, SettlesToHydrostaticPressure) {
 
   const double slope = (sn * sxy - sx * sy) / (sn * sxx - sx * sx);
   const double bottom = (sy - slope * sx) / sn;
-  std::printf("hydrostatic: p(y=0) = %.1f Pa (rho0 g H = %.1f), dp/dy = %.1f Pa/m (-rho0 g = %.1f)\n",
-              bottom, rho0 * g * H, slope, -rho0 * g);
+  std::printf(
+      "hydrostatic: p(y=0) = %.1f Pa (rho0 g H = %.1f), dp/dy = %.1f Pa/m (-rho0 g = %.1f)\n",
+      bottom, rho0 * g * H, slope, -rho0 * g);
   // 3 %: the bound; weak compressibility alone lowers the column by
   // g H / c0^2 ~ 0.5 %, the dynamic-boundary wall offset adds ~dp/(2H).
   EXPECT_NEAR(bottom, rho0 * g * H, 0.03 * rho0 * g * H);
@@ -62,7 +63,8 @@ TEST(Hydrostatic, SettlesToHydrostaticPressure) {
     if (t[k] < 0.5) early = std::max(early, ke[k]);
     if (t[k] >= 1.5) late = std::max(late, ke[k]);
   }
-  std::printf("hydrostatic: kinetic energy peak %.3g J (t < 0.5 s), %.3g J (t > 1.5 s)\n", early, late);
+  std::printf("hydrostatic: kinetic energy peak %.3g J (t < 0.5 s), %.3g J (t > 1.5 s)\n", early,
+              late);
   EXPECT_GT(early, 0.0);
   EXPECT_LT(late, 0.05 * early);
   // And the water is nearly at rest: v_max < 0.05 sqrt(g H) (start-up sloshing decayed).

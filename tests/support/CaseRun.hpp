@@ -1,20 +1,22 @@
 #pragma once
 // Test support: shipped cases, reference CSV files and probe time series.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <fstream>
+#include <sph/Probes.hpp>
+#include <sph/Simulation.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "CaseFile.hpp"
-#include <sph/Probes.hpp>
-#include <sph/Simulation.hpp>
 
 namespace sphtest {
 
-inline std::string sourcePath(const std::string& rel) { return std::string(SPHFSI_SOURCE_DIR) + "/" + rel; }
+inline std::string sourcePath(const std::string& rel) {
+  return std::string(SPHFSI_SOURCE_DIR) + "/" + rel;
+}
 
 /// A case shipped in data/cases/, read and validated as the application does.
 inline sph::CaseParams shippedCase(const std::string& name) {
@@ -57,7 +59,8 @@ inline Table readCsv(const std::string& path) {
 /// Linear interpolation in a table sorted by x; NaN outside it.
 inline double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
   for (std::size_t i = 0; i + 1 < x.size(); ++i)
-    if (x[i] <= at && at <= x[i + 1]) return y[i] + (y[i + 1] - y[i]) * (at - x[i]) / (x[i + 1] - x[i]);
+    if (x[i] <= at && at <= x[i + 1])
+      return y[i] + (y[i + 1] - y[i]) * (at - x[i]) / (x[i + 1] - x[i]);
   return std::nan("");
 }
 

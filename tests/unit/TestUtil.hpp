@@ -1,7 +1,6 @@
 #pragma once
 // Shared set-up for the unit tests: parameters and random particle clouds.
 #include <random>
-
 #include <sph/Params.hpp>
 #include <sph/Particles.hpp>
 
@@ -9,7 +8,8 @@ namespace sphtest {
 
 /// Parameters for a hand-made particle set in the unit cube domain
 /// [-0.5, 1.5]^D, no gravity, c0 = 20 m/s.
-inline sph::CaseParams params(int dim, double dp, sph::KernelType k = sph::KernelType::CubicSpline) {
+inline sph::CaseParams params(int dim, double dp,
+                              sph::KernelType k = sph::KernelType::CubicSpline) {
   sph::CaseParams p;
   p.name = "unit";
   p.dimension = dim;
@@ -43,8 +43,7 @@ sph::Particles<D> cloud(int n, double dp, unsigned seed, bool walls = false) {
         const int idx[3] = {i, j, k};
         for (int d = 0; d < D; ++d) x[d] = (idx[d] + 0.5 + 0.3 * u(rng)) * dp;
         const bool wall = walls && (count++ % 5 == 0);
-        P.push(x, 1000.0 * (1.0 + 0.01 * u(rng)), mass,
-               wall ? sph::Kind::Wall : sph::Kind::Fluid);
+        P.push(x, 1000.0 * (1.0 + 0.01 * u(rng)), mass, wall ? sph::Kind::Wall : sph::Kind::Fluid);
         if (!wall)
           for (int d = 0; d < D; ++d) P.v[d].back() = u(rng);
       }

@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <numbers>
-
 #include <sph/Kernel.hpp>
 
 namespace {

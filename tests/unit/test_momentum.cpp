@@ -1,11 +1,9 @@
 // Pair forces conserve linear momentum; results do not depend on threads.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <cstring>
-
-#include <omp.h>
-
 #include <sph/Simulation.hpp>
 
 #include "TestUtil.hpp"

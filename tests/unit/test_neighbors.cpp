@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <random>
 #include <set>
-
 #include <sph/NeighborGrid.hpp>
 
 namespace {

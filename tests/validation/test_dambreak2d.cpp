@@ -51,7 +51,8 @@ TEST(DamBreak2D, FrontMatchesMartinMoyce) {
                 100 * unshifted[k]);
   ASSERT_LE(std::abs(best), 0.3 + 1e-12);
   // 5 %: the bound, about the spread of the digitized experiments.
-  for (std::size_t k = 0; k < at.size(); ++k) EXPECT_LT(std::abs(shifted[k]), 0.05) << "T = " << at[k];
+  for (std::size_t k = 0; k < at.size(); ++k)
+    EXPECT_LT(std::abs(shifted[k]), 0.05) << "T = " << at[k];
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 /// Murnaghan equation of state, eq. (1) of the seed paper, and the sound-speed
 /// rule of eq. (2).
 #include <cmath>
-
 #include <sph/Error.hpp>
 #include <sph/Params.hpp>
 
@@ -40,8 +39,7 @@ struct Murnaghan {
 inline Murnaghan makeEos(const FluidParams& f) {
   const int given = int(f.sound.c0.has_value()) + int(f.sound.k0.has_value()) +
                     int(f.sound.max_velocity.has_value());
-  if (given != 1)
-    throw Error("fluid: give exactly one of sound_speed, bulk_modulus, max_velocity");
+  if (given != 1) throw Error("fluid: give exactly one of sound_speed, bulk_modulus, max_velocity");
   Murnaghan e{f.rho0, 0.0, f.gamma};
   if (f.sound.k0) {
     e.k0 = *f.sound.k0;

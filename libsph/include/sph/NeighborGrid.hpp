@@ -6,15 +6,14 @@
 /// one contiguous range of particles.
 #include <array>
 #include <cstdint>
-#include <vector>
-
 #include <sph/Params.hpp>
+#include <vector>
 
 namespace sph {
 
 template <int D>
 class CellGrid {
-public:
+ public:
   CellGrid() = default;
   /// Cells of size >= cell_size covering `domain`.
   CellGrid(const Box& domain, double cell_size);
@@ -58,8 +57,7 @@ public:
       for (int k = ijk[2] - reach; k <= ijk[2] + reach; ++k) {
         if (k < 0 || k >= dims_[2]) continue;
         for (int j = ijk[1] - reach; j <= ijk[1] + reach; ++j)
-          if (j >= 0 && j < dims_[1])
-            run((std::int64_t(k) * dims_[1] + j) * dims_[0]);
+          if (j >= 0 && j < dims_[1]) run((std::int64_t(k) * dims_[1] + j) * dims_[0]);
       }
     }
   }
@@ -91,11 +89,12 @@ public:
   }
 
   std::size_t bytes() const {
-    return (start_.capacity() + cellIds_.capacity() + scratchNext_.capacity() + active_.capacity()) *
+    return (start_.capacity() + cellIds_.capacity() + scratchNext_.capacity() +
+            active_.capacity()) *
            sizeof(std::uint32_t);
   }
 
-private:
+ private:
   std::array<double, D> origin_{};
   std::array<int, D> dims_{};
   double cell_ = 1.0;

@@ -21,22 +21,22 @@ struct SoundSpeedSpec {
 };
 
 struct FluidParams {
-  double rho0 = 1000.0;     ///< reference density [kg/m^3]
-  double gamma = 7.0;       ///< Murnaghan exponent
-  SoundSpeedSpec sound;     ///< exactly one member set
-  double viscosity = 0.0;   ///< dynamic viscosity [Pa s] (MAT_NULL role)
-  double q1 = 0.1;          ///< quadratic artificial-viscosity coefficient
-  double q2 = 1e-12;        ///< linear artificial-viscosity coefficient (0 is 0)
+  double rho0 = 1000.0;    ///< reference density [kg/m^3]
+  double gamma = 7.0;      ///< Murnaghan exponent
+  SoundSpeedSpec sound;    ///< exactly one member set
+  double viscosity = 0.0;  ///< dynamic viscosity [Pa s] (MAT_NULL role)
+  double q1 = 0.1;         ///< quadratic artificial-viscosity coefficient
+  double q2 = 1e-12;       ///< linear artificial-viscosity coefficient (0 is 0)
 };
 
 struct NumericsParams {
-  double spacing = 0.0;            ///< initial particle spacing dp [m]
+  double spacing = 0.0;  ///< initial particle spacing dp [m]
   KernelType kernel = KernelType::CubicSpline;
-  double h_factor = 1.3;           ///< smoothing length h = h_factor * dp
-  double cfl = 0.2;                ///< Courant number on sound speed, velocity and force
-  double max_dt = 0.0;             ///< upper bound on dt [s]; 0 = none
-  int shepard_every = 30;          ///< Shepard density filter every N steps; 0 = off
-  double end_time = 0.0;           ///< simulated time [s]
+  double h_factor = 1.3;   ///< smoothing length h = h_factor * dp
+  double cfl = 0.2;        ///< Courant number on sound speed, velocity and force
+  double max_dt = 0.0;     ///< upper bound on dt [s]; 0 = none
+  int shepard_every = 30;  ///< Shepard density filter every N steps; 0 = off
+  double end_time = 0.0;   ///< simulated time [s]
 };
 
 /// A box in D dimensions (the unused z of 2D is ignored).
@@ -67,9 +67,9 @@ struct GateSpec {
     Remove,  ///< gone at t = 0 (instantaneous dam break)
     Lift     ///< moved upward at `speed`
   };
-  Box box;          ///< filled with wall particles; fluid inside it is not created
+  Box box;  ///< filled with wall particles; fluid inside it is not created
   Motion motion = Motion::Remove;
-  double speed = 0.0;  ///< [m/s] for Lift
+  double speed = 0.0;       ///< [m/s] for Lift
   double start_time = 0.0;  ///< Lift begins at this time [s]
 };
 
@@ -103,7 +103,8 @@ struct CaseParams {
   std::vector<FluidBlock> fluid_blocks;
   std::vector<WallSpec> walls;
   std::vector<GateSpec> gates;
-  std::optional<Box> domain;  ///< particles leaving it are removed; default: bounding box with margin
+  std::optional<Box>
+      domain;  ///< particles leaving it are removed; default: bounding box with margin
   std::vector<ProbeSpec> probes;
   OutputParams output;
 };

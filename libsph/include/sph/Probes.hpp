@@ -1,9 +1,8 @@
 #pragma once
 /// \file Probes.hpp
 /// Time-series probes evaluated on a running simulation.
-#include <vector>
-
 #include <sph/Simulation.hpp>
+#include <vector>
 
 namespace sph {
 

@@ -3,12 +3,11 @@
 /// The weakly compressible SPH solver of the LS-DYNA fluid formulation.
 #include <cstdint>
 #include <memory>
-#include <vector>
-
 #include <sph/Eos.hpp>
 #include <sph/NeighborGrid.hpp>
 #include <sph/Params.hpp>
 #include <sph/Particles.hpp>
+#include <vector>
 
 namespace sph {
 
@@ -49,7 +48,7 @@ struct Diagnostics {
 /// sums over its own neighbours in a fixed order (gather form).
 template <int D>
 class Simulation {
-public:
+ public:
   explicit Simulation(const CaseParams& params);
   /// With a given particle set (tests, external set-ups).
   Simulation(const CaseParams& params, Particles<D> particles);
@@ -82,7 +81,7 @@ public:
   /// Recomputes the density rates only (continuity with current velocities).
   void computeDensityRates();
 
-private:
+ private:
   struct Impl;
   void init();
   void sortByCell();

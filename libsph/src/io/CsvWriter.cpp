@@ -1,10 +1,8 @@
-#include <sph/io/CsvWriter.hpp>
-
-#include <cmath>
-
 #include <fmt/format.h>
 
+#include <cmath>
 #include <sph/Error.hpp>
+#include <sph/io/CsvWriter.hpp>
 
 namespace sph::io {
 

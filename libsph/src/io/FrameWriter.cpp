@@ -1,7 +1,3 @@
-#include <sph/io/FrameWriter.hpp>
-
-#include <fstream>
-
 #include <fmt/format.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
@@ -13,13 +9,16 @@
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <fstream>
 #include <sph/Error.hpp>
+#include <sph/io/FrameWriter.hpp>
 
 namespace sph::io {
 
 namespace fs = std::filesystem;
 
-FrameWriter::FrameWriter(fs::path dir, std::string base) : dir_(std::move(dir)), base_(std::move(base)) {
+FrameWriter::FrameWriter(fs::path dir, std::string base)
+    : dir_(std::move(dir)), base_(std::move(base)) {
   std::error_code ec;
   fs::create_directories(dir_ / "frames", ec);
   if (ec) throw Error("cannot create " + (dir_ / "frames").string() + ": " + ec.message());

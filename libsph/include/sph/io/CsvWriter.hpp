@@ -10,11 +10,11 @@
 namespace sph::io {
 
 class CsvWriter {
-public:
+ public:
   CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns);
   void row(double t, const std::vector<double>& values);
 
-private:
+ private:
   std::ofstream out_;
   std::filesystem::path path_;
   std::size_t ncols_;

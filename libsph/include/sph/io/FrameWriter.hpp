@@ -3,16 +3,15 @@
 /// Particle frames as VTK XML PolyData (.vtp, written with the VTK library)
 /// and a ParaView time collection (.pvd) whose timestep is the simulated time.
 #include <filesystem>
+#include <sph/Simulation.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include <sph/Simulation.hpp>
-
 namespace sph::io {
 
 class FrameWriter {
-public:
+ public:
   /// Frames go to `dir`/frames/<base>_NNNNNN.vtp, the collection to `dir`/<base>.pvd.
   FrameWriter(std::filesystem::path dir, std::string base);
 
@@ -25,7 +24,7 @@ public:
   std::size_t frames() const { return entries_.size(); }
   std::filesystem::path collectionPath() const { return dir_ / (base_ + ".pvd"); }
 
-private:
+ private:
   void writeCollection() const;
   std::filesystem::path dir_;
   std::string base_;
