@@ -17,6 +17,11 @@ find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# PETSc (Debian's libpetsc-real-dev, 3.18) ships a pkg-config file; its
+# headers include mpi.h, so MPI comes along.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PETSc REQUIRED IMPORTED_TARGET PETSc)
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 # Warnings and the flags the pair loops need to vectorise: without
 # -fno-math-errno g++ keeps a scalar sqrt call inside "vectorised" loops.
@@ -28,6 +33,7 @@ target_compile_options(sphfsi_options INTERFACE
   $<$<BOOL:${SPHFSI_NATIVE}>:-march=native>)
 
 add_subdirectory(libsph)
+add_subdirectory(libfsi)
 add_subdirectory(apps)
 
 if(SPHFSI_TESTS)

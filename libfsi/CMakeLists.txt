@@ -1,0 +1,8 @@
+# libfsi: structures on PETSc and (next) the coupler. PETSc stays out of the
+# public headers (include/fsi); its C++ layer is src/petsc.
+add_library(fsi
+  src/petsc/Petsc.cpp
+  src/RigidBody.cpp)
+add_library(fsi::fsi ALIAS fsi)
+target_include_directories(fsi PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(fsi PRIVATE sphfsi_options PkgConfig::PETSc MPI::MPI_CXX)
