@@ -2,8 +2,8 @@
 add_library(sphfsi_case STATIC CaseFile.cpp)
 target_include_directories(sphfsi_case PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphfsi_case
-  PUBLIC sph_headers
+  PUBLIC sph_headers fsi::fsi
   PRIVATE sphfsi_options tomlplusplus::tomlplusplus fmt::fmt)
 
 add_executable(sphfsi main.cpp Run.cpp)
-target_link_libraries(sphfsi PRIVATE sphfsi_options sphfsi_case sph::sph CLI11::CLI11 fmt::fmt)
+target_link_libraries(sphfsi PRIVATE sphfsi_options sphfsi_case sph::sph fsi::fsi CLI11::CLI11 fmt::fmt)

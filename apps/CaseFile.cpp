@@ -148,7 +148,7 @@ class Reader {
  public:
   explicit Reader(const std::string& file) : file_(file) {}
 
-  sph::CaseParams read(const toml::table& top);
+  Case read(const toml::table& top);
 
  private:
   // ---- errors ----
@@ -211,6 +211,10 @@ class Reader {
   void readDomain(const Table& top, sph::CaseParams& p) const;
   void readOutput(const Table& top, sph::OutputParams& o) const;
   void readProbes(const Table& top, sph::CaseParams& p) const;
+  void readBodies(const Table& top, Case& c) const;
+  void readPetsc(const Table& top, Case& c) const;
+  /// The DOF named by key `key` of `t` ("x", "y", "z", "rx", "ry", "rz").
+  std::size_t dofIndex(const Table& t, std::string_view key, const toml::node& n) const;
 
   [[nodiscard]] std::string perDimension() const {
     return fmt::format("one per dimension; dimension = {}", dim_);
@@ -595,11 +599,105 @@ void Reader::readProbes(const Table& top, sph::CaseParams& p) const {
   }
 }
 
-sph::CaseParams Reader::read(const toml::table& top_table) {
+std::size_t Reader::dofIndex(const Table& t, std::string_view key, const toml::node& n) const {
+  static constexpr std::array<std::string_view, 6> names{"x", "y", "z", "rx", "ry", "rz"};
+  const auto* s = n.as_string();
+  if (s == nullptr) wrongType(n, t.keyOf(key), "a string");
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (names[k] != s->get()) continue;
+    if (dim_ == 2 && (k == 2 || k == 3 || k == 4))
+      failKey(n, t.keyOf(key), fmt::format("\"{}\" is not a degree of freedom in 2D (x, y, rz)", s->get()));
+    return k;
+  }
+  failKey(n, t.keyOf(key),
+          fmt::format("must be one of \"x\", \"y\", \"z\", \"rx\", \"ry\", \"rz\", got \"{}\"",
+                      escaped(s->get())));
+}
+
+void Reader::readBodies(const Table& top, Case& c) const {
+  for (const Table& t : entries(top, "body")) {
+    checkKeys(t, {"name", "shape", "min", "max", "centre", "radius", "length", "axis", "density",
+                  "mass", "layers", "substeps", "fixed", "spring", "prescribed"});
+    fsi::BodySpec b;
+    const auto name = string(t, "name");
+    if (!name) missing(t, "name", "names the loads file loads/<name>.csv");
+    if (!isIdentifier(*name, false))
+      failKey(*t.get("name"), t.keyOf("name"), "must be made of letters, digits and '_'");
+    for (const auto& other : c.bodies)
+      if (other.name == *name)
+        failKey(*t.get("name"), t.keyOf("name"), fmt::format("duplicate body name \"{}\"", *name));
+    b.name = *name;
+    const auto shape = choice(t, "shape", {"box", "cylinder"});
+    if (!shape) missing(t, "shape", "\"box\" or \"cylinder\"");
+    if (*shape == 0) {
+      b.shape = fsi::BodySpec::Shape::Box;
+      b.box = box(t);
+      for (const char* k : {"centre", "radius", "length", "axis"})
+        forbid(t, k, "only allowed when shape = \"cylinder\"");
+    } else {
+      b.shape = fsi::BodySpec::Shape::Cylinder;
+      for (const char* k : {"min", "max"}) forbid(t, k, "only allowed when shape = \"box\"");
+      b.centre = requiredVector(t, "centre", static_cast<std::size_t>(dim_), perDimension(),
+                                "centre of the cylinder [m]");
+      b.radius = requiredNumber(t, "radius", kPositive, "radius of the cylinder [m]");
+      if (dim_ == 3) {
+        b.length = requiredNumber(t, "length", kPositive, "length of the cylinder [m]");
+        b.axis = static_cast<int>(choice(t, "axis", {"x", "y", "z"}).value_or(2));
+      } else {
+        forbid(t, "length", "not allowed in 2D (the cylinder is a disc)");
+        forbid(t, "axis", "not allowed in 2D (the cylinder is a disc)");
+      }
+    }
+    const auto density = number(t, "density", kPositive);
+    const auto mass = number(t, "mass", kPositive);
+    if (density && mass)
+      failKey(*t.get("mass"), t.keyOf("mass"), "give density or mass, not both");
+    if (!density && !mass) missing(t, "density", "or mass: the body's mass follows from it");
+    if (density) b.density = *density;
+    if (mass) b.mass = *mass;
+    b.layers = static_cast<int>(integer(t, "layers", 1, 10).value_or(b.layers));
+    b.substeps = static_cast<int>(integer(t, "substeps", 1, 1000).value_or(b.substeps));
+    if (const toml::node* f = t.get("fixed")) {
+      const auto* arr = f->as_array();
+      if (arr == nullptr) wrongType(*f, t.keyOf("fixed"), "an array");
+      for (const toml::node& e : *arr) b.dofs[dofIndex(t, "fixed", e)].mode = fsi::Dof::Mode::Fixed;
+    }
+    for (const Table& s : entries(t, "spring")) {
+      checkKeys(s, {"dof", "stiffness", "damping"});
+      const toml::node* d = s.get("dof");
+      if (d == nullptr) missing(s, "dof", "which degree of freedom the spring acts on");
+      fsi::Dof& dof = b.dofs[dofIndex(s, "dof", *d)];
+      dof.mode = fsi::Dof::Mode::Spring;
+      dof.stiffness = requiredNumber(s, "stiffness", kNonNegative, "[N/m] or [N m/rad]");
+      dof.damping = number(s, "damping", kNonNegative, 0.0);
+    }
+    for (const Table& s : entries(t, "prescribed")) {
+      checkKeys(s, {"dof", "velocity", "amplitude", "frequency", "phase"});
+      const toml::node* d = s.get("dof");
+      if (d == nullptr) missing(s, "dof", "which degree of freedom follows the law");
+      fsi::Dof& dof = b.dofs[dofIndex(s, "dof", *d)];
+      dof.mode = fsi::Dof::Mode::Prescribed;
+      dof.law.velocity = number(s, "velocity", Range{}, 0.0);
+      dof.law.amplitude = number(s, "amplitude", Range{}, 0.0);
+      dof.law.frequency = number(s, "frequency", kNonNegative, 0.0);
+      dof.law.phase = number(s, "phase", Range{}, 0.0);
+    }
+    c.bodies.push_back(b);
+  }
+}
+
+void Reader::readPetsc(const Table& top, Case& c) const {
+  const Table t = subTable(top, "petsc");
+  checkKeys(t, {"options"});
+  c.petsc_options = string(t, "options").value_or("");
+}
+
+Case Reader::read(const toml::table& top_table) {
   const Table top{&top_table, "", "top level"};
   checkKeys(top, {"case", "fluid", "numerics", "physics", "fluid_block", "wall", "gate", "domain",
-                  "output", "probe"});
-  sph::CaseParams p;
+                  "output", "probe", "body", "petsc"});
+  Case c;
+  sph::CaseParams& p = c.fluid;
   readCase(top, p);  // first: sets the dimension the arrays are checked against
   readFluid(top, p.fluid);
   readNumerics(top, p.numerics);
@@ -610,12 +708,14 @@ sph::CaseParams Reader::read(const toml::table& top_table) {
   readDomain(top, p);
   readOutput(top, p.output);
   readProbes(top, p);
-  return p;
+  readBodies(top, c);
+  readPetsc(top, c);
+  return c;
 }
 
 }  // namespace
 
-sph::CaseParams parseCase(std::string_view text, const std::string& source) {
+Case parseFullCase(std::string_view text, const std::string& source) {
   toml::table top;
   try {
     top = toml::parse(text, std::string_view{source});
@@ -626,7 +726,7 @@ sph::CaseParams parseCase(std::string_view text, const std::string& source) {
   return Reader(source).read(top);
 }
 
-sph::CaseParams loadCase(const std::string& path) {
+Case loadFullCase(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw CaseError(fmt::format("{}: error: cannot open case file: it is a directory", path));
@@ -640,7 +740,13 @@ sph::CaseParams loadCase(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw CaseError(fmt::format("{}: error: cannot read case file", path));
-  return parseCase(text.str(), path);
+  return parseFullCase(text.str(), path);
+}
+
+sph::CaseParams loadCase(const std::string& path) { return loadFullCase(path).fluid; }
+
+sph::CaseParams parseCase(std::string_view text, const std::string& source) {
+  return parseFullCase(text, source).fluid;
 }
 
 }  // namespace sphfsi::app

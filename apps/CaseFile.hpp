@@ -1,16 +1,27 @@
 #pragma once
+#include <fsi/Coupler.hpp>
 #include <sph/Params.hpp>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 namespace sphfsi::app {
 /// A user error in a case file; what() is the full message, ready to print.
 class CaseError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+/// A whole case: the fluid, the rigid bodies ([[body]]) and PETSc options ([petsc]).
+struct Case {
+  sph::CaseParams fluid;
+  std::vector<fsi::BodySpec> bodies;
+  std::string petsc_options;
+};
 /// Reads and validates a case file; throws CaseError (also if the file cannot be opened).
-sph::CaseParams loadCase(const std::string& path);
+Case loadFullCase(const std::string& path);
 /// Same, from text; `source` is the name used in messages.
+Case parseFullCase(std::string_view text, const std::string& source);
+/// The fluid part only (cases without bodies).
+sph::CaseParams loadCase(const std::string& path);
 sph::CaseParams parseCase(std::string_view text, const std::string& source);
 }  // namespace sphfsi::app

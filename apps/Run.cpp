@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fsi/Coupler.hpp>
+#include <fsi/Error.hpp>
 #include <sph/Error.hpp>
 #include <sph/Probes.hpp>
 #include <sph/Simulation.hpp>
@@ -64,10 +66,67 @@ void report(const sph::Simulation<D>& sim) {
   std::fflush(stdout);
 }
 
+/// Per body: loads/<name>.csv (force and moment on the body, N and N m,
+/// world frame, moment about the body's centre of mass; totals, then the
+/// pressure and viscous parts) and loads/<name>_motion.csv (its state).
 template <int D>
-void runD(const sph::CaseParams& params, const RunOptions& opt) {
-  sph::Simulation<D> sim(params);  // may throw before anything is written
+class BodyOutput {
+public:
+  BodyOutput(const fsi::Coupler<D>& c, const std::filesystem::path& dir) : c_(c) {
+    if (c.bodyCount() == 0) return;
+    std::filesystem::create_directories(dir / "loads");
+    std::vector<std::string> cols;
+    for (const char* suffix : {"", "_pressure", "_viscous"})
+      for (const char* q : {"Fx", "Fy", "Fz", "Mx", "My", "Mz"})
+        cols.push_back(std::string(q) + suffix);
+    const std::vector<std::string> motion{"x",  "y",  "z",  "qw", "qx", "qy", "qz",
+                                          "vx", "vy", "vz", "wx", "wy", "wz"};
+    for (std::size_t k = 0; k < c.bodyCount(); ++k) {
+      const std::string& name = c.spec(k).name;
+      loads_.push_back(std::make_unique<sph::io::CsvWriter>(dir / "loads" / (name + ".csv"), cols));
+      motion_.push_back(
+          std::make_unique<sph::io::CsvWriter>(dir / "loads" / (name + "_motion.csv"), motion));
+    }
+  }
+  void sample() {
+    for (std::size_t k = 0; k < loads_.size(); ++k) {
+      const fsi::BodyLoads& L = c_.loads(k);
+      std::vector<double> row;
+      for (const auto* v : {&L.force, &L.moment, &L.force_pressure, &L.moment_pressure,
+                            &L.force_viscous, &L.moment_viscous})
+        row.insert(row.end(), v->begin(), v->end());
+      loads_[k]->row(c_.time(), row);
+      const fsi::RigidBody& b = c_.body(k);
+      std::vector<double> m;
+      for (double x : b.position()) m.push_back(x);
+      for (double x : b.orientation()) m.push_back(x);
+      for (double x : b.velocity()) m.push_back(x);
+      for (double x : b.angularVelocity()) m.push_back(x);
+      motion_[k]->row(c_.time(), m);
+    }
+  }
+
+private:
+  const fsi::Coupler<D>& c_;
+  std::vector<std::unique_ptr<sph::io::CsvWriter>> loads_, motion_;
+};
+
+template <int D>
+void runD(const Case& cs, const RunOptions& opt) {
+  const sph::CaseParams& params = cs.fluid;
+  // Everything that can fail on the input happens before anything is written.
+  if (!cs.petsc_options.empty() || !opt.petsc_options.empty())
+    fsi::insertOptions(cs.petsc_options + " " + opt.petsc_options);
+  fsi::Coupler<D> coupler(params, cs.bodies);
+  const sph::Simulation<D>& sim = coupler.fluid();
   report(sim);
+  for (std::size_t k = 0; k < coupler.bodyCount(); ++k) {
+    const auto& b = coupler.body(k).params();
+    fmt::print("body      '{}': {} particles, mass {:.6g} kg{}, centre of mass ({:g}, {:g}, {:g}) m\n",
+               b.name, coupler.structureParticles(k), b.mass, D == 2 ? "/m" : "", b.position[0],
+               b.position[1], b.position[2]);
+  }
+  std::fflush(stdout);
   const double mass0 = sim.diagnostics().fluid_mass;
 
   sph::io::FrameWriter frames(opt.output, params.name);
@@ -78,7 +137,9 @@ void runD(const sph::CaseParams& params, const RunOptions& opt) {
     probes = std::make_unique<sph::io::CsvWriter>(opt.output / "probes.csv", names);
   sph::io::CsvWriter energy(opt.output / "diagnostics.csv",
                             {"dt", "kinetic_energy", "fluid_mass", "max_speed", "lost_fluid"});
+  BodyOutput<D> bodies(coupler, opt.output);
   auto sample = [&]() {
+    bodies.sample();
     if (probes) probes->row(sim.time(), sph::evaluateProbes(sim));
     const auto dg = sim.diagnostics();
     energy.row(sim.time(), {sim.nextDt(), dg.kinetic_energy, dg.fluid_mass, dg.max_speed,
@@ -103,7 +164,7 @@ void runD(const sph::CaseParams& params, const RunOptions& opt) {
           "the simulation became unstable at t = {:.6g} s (dt = {:.3g} s); reduce numerics.cfl or "
           "the spacing, or raise fluid.q1/q2",
           sim.time(), dt));
-    sim.step();
+    coupler.step();
     if (pEvery == 0.0 || sim.time() >= nextProbe) {
       sample();
       while (nextProbe <= sim.time()) nextProbe += pEvery;
@@ -182,12 +243,12 @@ void benchD(sph::CaseParams params, const BenchOptions& opt) {
 
 }  // namespace
 
-void runCase(const sph::CaseParams& params, const RunOptions& opt) {
+void runCase(const Case& c, const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
-  if (params.dimension == 2)
-    runD<2>(params, opt);
+  if (c.fluid.dimension == 2)
+    runD<2>(c, opt);
   else
-    runD<3>(params, opt);
+    runD<3>(c, opt);
 }
 
 void benchCase(const sph::CaseParams& params, const BenchOptions& opt) {

@@ -2,6 +2,7 @@
 /// \file Run.hpp
 /// The `run` and `bench` commands of sphfsi.
 #include <filesystem>
+#include "CaseFile.hpp"
 #include <sph/Params.hpp>
 #include <string>
 #include <vector>
@@ -12,10 +13,12 @@ struct RunOptions {
   std::filesystem::path output;   ///< output directory
   int threads = 0;                ///< 0 = OpenMP default
   double progress_seconds = 2.0;  ///< wall time between progress lines
+  std::string petsc_options;  ///< extra PETSc options, e.g. "-structure_ts_type rk"
 };
 
-/// Runs a validated case to its end time; throws sph::Error on failure.
-void runCase(const sph::CaseParams& params, const RunOptions& opt);
+/// Runs a validated case (fluid and rigid bodies) to its end time; throws
+/// sph::Error or fsi::Error on failure.
+void runCase(const Case& c, const RunOptions& opt);
 
 struct BenchOptions {
   int steps = 20;  ///< timed steps per repetition

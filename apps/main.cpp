@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <fsi/Error.hpp>
 #include <sph/Error.hpp>
 #include <string>
 
@@ -18,14 +19,14 @@
 
 namespace {
 
-sph::CaseParams load(const std::string& path) {
-  sph::CaseParams p = sphfsi::app::loadCase(path);
+sphfsi::app::Case load(const std::string& path) {
+  sphfsi::app::Case c = sphfsi::app::loadFullCase(path);
   try {
-    sph::validate(p);
+    sph::validate(c.fluid);
   } catch (const sph::Error& e) {
     throw sphfsi::app::CaseError(path + ": error: " + e.what());
   }
-  return p;
+  return c;
 }
 
 }  // namespace
@@ -44,6 +45,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   run->add_option("--progress", runOpt.progress_seconds, "seconds between progress lines")
       ->check(CLI::PositiveNumber);
+  run->add_option("--petsc", runOpt.petsc_options,
+                  "PETSc options for the structure solvers, e.g. \"-structure_ts_type rk\"");
 
   auto* check = app.add_subcommand("check", "validate a case file without running it");
   check->add_option("case", casePath, "case file (TOML)")->required();
@@ -68,17 +71,20 @@ int main(int argc, char** argv) {
   }
 
   try {
-    const sph::CaseParams params = load(casePath);
+    const sphfsi::app::Case c = load(casePath);
+    const sph::CaseParams& params = c.fluid;
     if (*check) {
-      fmt::print("{}: ok ({}D case '{}', {} fluid block(s), {} wall(s), {} gate(s), {} probe(s))\n",
-                 casePath, params.dimension, params.name, params.fluid_blocks.size(),
-                 params.walls.size(), params.gates.size(), params.probes.size());
+      fmt::print(
+          "{}: ok ({}D case '{}', {} fluid block(s), {} wall(s), {} gate(s), {} body(ies), {} "
+          "probe(s))\n",
+          casePath, params.dimension, params.name, params.fluid_blocks.size(), params.walls.size(),
+          params.gates.size(), c.bodies.size(), params.probes.size());
       return 0;
     }
     if (*run) {
       runOpt.output = outDir.empty() ? std::filesystem::path("output") / params.name
                                      : std::filesystem::path(outDir);
-      sphfsi::app::runCase(params, runOpt);
+      sphfsi::app::runCase(c, runOpt);
       return 0;
     }
     sphfsi::app::benchCase(params, benchOpt);
@@ -88,6 +94,10 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "{}\n", e.what());
     return 2;
   } catch (const sph::Error& e) {
+    std::fflush(stdout);
+    fmt::print(stderr, "{}: error: {}\n", casePath, e.what());
+    return 3;
+  } catch (const fsi::Error& e) {
     std::fflush(stdout);
     fmt::print(stderr, "{}: error: {}\n", casePath, e.what());
     return 3;

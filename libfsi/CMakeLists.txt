@@ -2,7 +2,8 @@
 # public headers (include/fsi); its C++ layer is src/petsc.
 add_library(fsi
   src/petsc/Petsc.cpp
-  src/RigidBody.cpp)
+  src/RigidBody.cpp
+  src/Coupler.cpp)
 add_library(fsi::fsi ALIAS fsi)
 target_include_directories(fsi PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(fsi PRIVATE sphfsi_options PkgConfig::PETSc MPI::MPI_CXX)
+target_link_libraries(fsi PUBLIC sph::sph PRIVATE sphfsi_options PkgConfig::PETSc MPI::MPI_CXX)

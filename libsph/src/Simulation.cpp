@@ -245,6 +245,69 @@ Real fluidRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B, c
   return mm;
 }
 
+/// For a structure particle s: the pair terms of eq. (5) with its fluid
+/// neighbours only, split into pressure and viscous (artificial + laminar)
+/// parts; m_s times them is the fluid's force on s. Also its continuity
+/// rate from the fluid.
+template <int D, class K>
+void structureRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B,
+                    const Target<D> ti, double* accP, double* accV, double& drho) {
+  const Real* bx = B.x[0].data();
+  const Real* by = B.x[1].data();
+  const Real* bz = D == 3 ? B.x[2].data() : nullptr;
+  const Real* bvx = B.v[0].data();
+  const Real* bvy = B.v[1].data();
+  const Real* bvz = D == 3 ? B.v[2].data() : nullptr;
+  const Real* brho = B.rho.data();
+  const Real* bp = B.prho2.data();
+  const Real* bc = B.c.data();
+  const Real* bm = B.m.data();
+  const Real* bf = B.fluid.data();
+  const Real x0 = ti.x[0], x1 = ti.x[1], x2 = ti.x[2];
+  const Real v0 = ti.v[0], v1 = ti.v[1], v2 = ti.v[2];
+  const Real rhoi = ti.rho, prho2i = ti.prho2, ci = ti.c;
+  const Real visc_i = pc.visc2 / rhoi;
+  Real px = 0, py = 0, pz = 0, qx = 0, qy = 0, qz = 0, dr = 0;
+  const std::size_t n = B.n;
+#pragma omp simd reduction(+ : px, py, pz, qx, qy, qz, dr)
+  for (std::size_t j = 0; j < n; ++j) {
+    const Real dx = x0 - bx[j];
+    const Real dy = x1 - by[j];
+    const Real dz = D == 3 ? x2 - bz[j] : Real(0);
+    const Real r2 = dx * dx + dy * dy + dz * dz;
+    const Real r = std::sqrt(r2);
+    const Real F = r2 < pc.supp2 ? kern.F(r) : Real(0);
+    const Real ux = v0 - bvx[j];
+    const Real uy = v1 - bvy[j];
+    const Real uz = D == 3 ? v2 - bvz[j] : Real(0);
+    const Real vdx = ux * dx + uy * dy + uz * dz;
+    const Real inv = Real(1) / (r2 + pc.eta2);
+    const Real mu = avMu(pc.h, vdx, r2);
+    const Real pi =
+        avPi(pc.q1, pc.q2, mu, vdx, Real(0.5) * (ci + bc[j]), Real(0.5) * (rhoi + brho[j]));
+    const Real mF = bm[j] * bf[j] * F;  // fluid neighbours only
+    const Real sp = mF * (prho2i + bp[j]);
+    const Real sv = mF * pi;
+    const Real lam = mF * visc_i / brho[j] * r2 * inv;
+    dr += mF * vdx;
+    px -= sp * dx;
+    py -= sp * dy;
+    pz -= sp * dz;
+    qx += lam * ux - sv * dx;
+    qy += lam * uy - sv * dy;
+    qz += lam * uz - sv * dz;
+  }
+  accP[0] = px;
+  accP[1] = py;
+  accV[0] = qx;
+  accV[1] = qy;
+  if constexpr (D == 3) {
+    accP[2] = pz;
+    accV[2] = qz;
+  }
+  drho = dr;
+}
+
 /// Continuity, drho_i/dt = sum_j m_j (v_i - v_j) . grad W_ij; a boundary
 /// particle (FluidOnly) sums over fluid neighbours only.
 template <int D, bool FluidOnly, class K>
@@ -371,7 +434,7 @@ template <int D>
 void Simulation<D>::updateGates() {
   for (std::size_t i = 0; i < pts_.size(); ++i) {
     const std::int32_t g = pts_.group[i];
-    if (g < 0) continue;
+    if (g < 0 || pts_.kind[i] != static_cast<std::int32_t>(Kind::Wall)) continue;
     const GateSpec& gate = params_.gates[static_cast<std::size_t>(g)];
     const bool moving = gate.motion == GateSpec::Motion::Lift && t_ >= gate.start_time;
     pts_.v[D - 1][i] = moving ? gate.speed : 0.0;
@@ -490,6 +553,10 @@ void Simulation<D>::computeRates() {
   const PairConsts pc = I.consts(params_, h_);
   const auto& g = params_.gravity;
   double cmax = 0.0, mumax = 0.0, amax2 = 0.0;
+  for (int d = 0; d < D; ++d) {  // zero except where a structure particle sees fluid
+    fpress_[d].assign(n, 0.0);
+    fvisc_[d].assign(n, 0.0);
+  }
   I.packed.pack(pts_, I.prho2, I.c);
   dispatchKernel<D>(params_.numerics.kernel, h_, [&](const auto& kern) {
 #pragma omp parallel reduction(max : cmax, mumax, amax2)
@@ -506,6 +573,15 @@ void Simulation<D>::computeRates() {
         for (std::uint32_t i = b; i < e; ++i) {
           const Target<D> ti = target(pts_, I.packed, i, origin.data());
           cmax = std::max(cmax, I.c[i]);
+          if (pts_.isStructure(i)) {
+            double ap[D], av[D];
+            structureRates<D>(kern, pc, B, ti, ap, av, pts_.drho[i]);
+            for (int d = 0; d < D; ++d) {
+              fpress_[d][i] = pts_.mass[i] * ap[d];
+              fvisc_[d][i] = pts_.mass[i] * av[d];
+            }
+            continue;
+          }
           if (!pts_.isFluid(i)) {
             pts_.drho[i] = densityRate<D, true>(kern, pc, B, ti);
             continue;
@@ -601,14 +677,17 @@ void Simulation<D>::step() {
   //    make the acoustic modes grow like forward Euler).
   computeDensityRates();
   // 3. Drift: x^{n+1} = x^n + dt v^{n+1/2}, rho* = rho^n + dt drho(x^n).
+  const bool moveStructure = static_cast<bool>(motion_);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < D; ++d) pts_.x[d][i] += dt * pts_.v[d][i];
+    if (!(moveStructure && pts_.isStructure(i)))
+      for (int d = 0; d < D; ++d) pts_.x[d][i] += dt * pts_.v[d][i];
     const double r = pts_.rho[i] + dt * pts_.drho[i];
     pts_.rho[i] = pts_.isFluid(i) ? r : std::max(rho0, r);
   }
   t_ += dt;
   ++nsteps_;
+  if (moveStructure) motion_(t_, dt, pts_);
   removeOutside();
   sortByCell();
   // 4. Forces at x^{n+1} with rho*, and the continuity rate at x^{n+1};

@@ -347,7 +347,7 @@ TEST(CaseFile, UnknownTopLevelKey) {
   EXPECT_CONTAINS(errorOf(text), at(text, "[numerik]") +
                                      "2: error: unknown key 'numerik' at top level (known: case, "
                                      "fluid, numerics, physics, fluid_block, wall, gate, domain, "
-                                     "output, probe)");
+                                     "output, probe, body, petsc)");
   const std::string bare = "title = \"x\"\n" + std::string(kMinimal2D);
   EXPECT_CONTAINS(errorOf(bare), "t.toml:1:1: error: unknown key 'title' at top level");
 }
@@ -687,6 +687,83 @@ TEST(CaseFile, BadCaseFiles) {
       EXPECT_CONTAINS(e.what(), c.expected);
     }
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CaseFile, BodiesAndPetscOptions) {
+  const std::string text = appended(kMinimal2D, R"(
+[petsc]
+options = "-structure_ts_type rk"
+
+[[body]]
+name = "box"
+shape = "box"
+min = [0.5, 0.2]
+max = [0.7, 0.3]
+density = 500.0
+fixed = ["x", "rz"]
+
+[[body.spring]]
+dof = "y"
+stiffness = 100.0
+damping = 2.0
+
+[[body]]
+name = "drum"
+shape = "cylinder"
+centre = [1.5, 0.3]
+radius = 0.05
+mass = 3.0
+
+[[body.prescribed]]
+dof = "x"
+velocity = 0.1
+)");
+  const auto c = sphfsi::app::parseFullCase(text, "t.toml");
+  EXPECT_EQ(c.petsc_options, "-structure_ts_type rk");
+  ASSERT_EQ(c.bodies.size(), 2u);
+  const auto& b = c.bodies[0];
+  EXPECT_EQ(b.name, "box");
+  EXPECT_DOUBLE_EQ(b.box.max[1], 0.3);
+  EXPECT_DOUBLE_EQ(b.density, 500.0);
+  EXPECT_EQ(b.dofs[0].mode, fsi::Dof::Mode::Fixed);
+  EXPECT_EQ(b.dofs[5].mode, fsi::Dof::Mode::Fixed);
+  EXPECT_EQ(b.dofs[1].mode, fsi::Dof::Mode::Spring);
+  EXPECT_DOUBLE_EQ(b.dofs[1].stiffness, 100.0);
+  EXPECT_DOUBLE_EQ(b.dofs[1].damping, 2.0);
+  const auto& d = c.bodies[1];
+  EXPECT_EQ(d.shape, fsi::BodySpec::Shape::Cylinder);
+  EXPECT_DOUBLE_EQ(d.radius, 0.05);
+  ASSERT_TRUE(d.mass.has_value());
+  EXPECT_DOUBLE_EQ(*d.mass, 3.0);
+  EXPECT_EQ(d.dofs[0].mode, fsi::Dof::Mode::Prescribed);
+  EXPECT_DOUBLE_EQ(d.dofs[0].law.velocity, 0.1);
+}
+
+TEST(CaseFile, BadBodies) {
+  auto err = [](const std::string& body) {
+    try {
+      sphfsi::app::parseFullCase(appended(kMinimal2D, body), "t.toml");
+    } catch (const sphfsi::app::CaseError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string head = "\n[[body]]\nname = \"b\"\nshape = \"box\"\nmin = [0, 0]\nmax = [1, 1]\n";
+  EXPECT_CONTAINS(err(head), "missing key 'body[0].density'");
+  EXPECT_CONTAINS(err(head + "density = 1.0\nmass = 2.0\n"), "key 'body[0].mass': give density or mass");
+  EXPECT_CONTAINS(err(head + "density = 1.0\nfixed = [\"rx\"]\n"),
+                  "key 'body[0].fixed': \"rx\" is not a degree of freedom in 2D");
+  EXPECT_CONTAINS(err(head + "density = 1.0\nfixed = [\"w\"]\n"), "key 'body[0].fixed': must be one of");
+  EXPECT_CONTAINS(err(head + "density = 1.0\nradius = 0.1\n"),
+                  "key 'body[0].radius': only allowed when shape = \"cylinder\"");
+  EXPECT_CONTAINS(err(head + "density = 1.0\nlayrs = 2\n"), "unknown key 'body[0].layrs'");
+  EXPECT_CONTAINS(err(head + "density = 1.0\n[[body.spring]]\ndof = \"y\"\n"),
+                  "missing key 'body[0].spring[0].stiffness'");
+  EXPECT_CONTAINS(err("\n[petsc]\noption = \"-x\"\n"), "unknown key 'petsc.option'");
 }
 
 }  // namespace

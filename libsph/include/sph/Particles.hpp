@@ -25,7 +25,7 @@ struct Particles {
   std::vector<double> drho;              ///< density rate [kg/m^3/s]
   std::vector<double> mass;              ///< [kg]
   std::vector<std::int32_t> kind;        ///< Kind as integer
-  std::vector<std::int32_t> group;       ///< gate index for gate particles, -1 otherwise
+  std::vector<std::int32_t> group;       ///< gate index (walls) or body index (structure), else -1
   std::vector<std::int64_t> id;          ///< stable identifier, 0-based at creation
 
   std::size_t size() const { return rho.size(); }
@@ -47,6 +47,9 @@ struct Particles {
   }
 
   bool isFluid(std::size_t i) const { return kind[i] == static_cast<std::int32_t>(Kind::Fluid); }
+  bool isStructure(std::size_t i) const {
+    return kind[i] == static_cast<std::int32_t>(Kind::Structure);
+  }
 
   /// Applies f(field) to every field (for permutation, compaction, sizing).
   template <class F>

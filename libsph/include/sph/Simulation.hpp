@@ -2,6 +2,7 @@
 /// \file Simulation.hpp
 /// The weakly compressible SPH solver of the LS-DYNA fluid formulation.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <sph/Eos.hpp>
 #include <sph/NeighborGrid.hpp>
@@ -78,6 +79,20 @@ class Simulation {
   void applyShepardFilter();
   /// Recomputes accelerations and density rates for the current state.
   void computeRates();
+
+  /// Fluid forces on the structure particles (kind Structure) from the last
+  /// rate evaluation, indexed like particles() and zero for the others
+  /// [N; N/m in 2D]: the pressure part, and the viscous part (artificial
+  /// plus laminar). Each is minus the sum of the pair forces the particle
+  /// exerts on its fluid neighbours (Newton's third law, term by term).
+  const std::array<std::vector<double>, D>& structurePressureForce() const { return fpress_; }
+  const std::array<std::vector<double>, D>& structureViscousForce() const { return fvisc_; }
+
+  /// Moves the structure particles during each step's drift instead of
+  /// x += dt v: called as motion(t_new, dt, particles), it must set x and v
+  /// of every particle of kind Structure (and nothing else).
+  using StructureMotion = std::function<void(double, double, Particles<D>&)>;
+  void setStructureMotion(StructureMotion motion) { motion_ = std::move(motion); }
   /// Recomputes the density rates only (continuity with current velocities).
   void computeDensityRates();
 
@@ -98,6 +113,8 @@ class Simulation {
   std::int64_t nsteps_ = 0;
   DtLimits limits_;
   std::size_t lost_fluid_ = 0;
+  std::array<std::vector<double>, D> fpress_, fvisc_;
+  StructureMotion motion_;
   std::unique_ptr<Impl> impl_;
 };
 

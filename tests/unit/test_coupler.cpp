@@ -1,0 +1,95 @@
+// The coupler's force exchange: conservative (totals preserved) and equal
+// and opposite to what the body does to the fluid.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <fsi/Coupler.hpp>
+
+#include "TestUtil.hpp"
+
+namespace {
+
+TEST(CouplerLoads, MapPreservesTotalsAndMomentArms) {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<fsi::Vec3> x(50), f(50);
+  fsi::Vec3 sumF{}, sumM{};
+  const fsi::Vec3 ref{0.3, -0.2, 0.1};
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = {u(rng), u(rng), u(rng)};
+    f[i] = {u(rng), u(rng), u(rng)};
+  }
+  fsi::Vec3 F, M;
+  fsi::accumulateLoads(x, f, ref, F, M);
+  // The same totals summed another way: force first over shuffled order,
+  // moment as sum of x_i x f_i minus ref x F. Round-off only.
+  for (std::size_t i = x.size(); i-- > 0;) {
+    for (int d = 0; d < 3; ++d) sumF[d] += f[i][d];
+    sumM[0] += x[i][1] * f[i][2] - x[i][2] * f[i][1];
+    sumM[1] += x[i][2] * f[i][0] - x[i][0] * f[i][2];
+    sumM[2] += x[i][0] * f[i][1] - x[i][1] * f[i][0];
+  }
+  const fsi::Vec3 refxF{ref[1] * sumF[2] - ref[2] * sumF[1], ref[2] * sumF[0] - ref[0] * sumF[2],
+                        ref[0] * sumF[1] - ref[1] * sumF[0]};
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_NEAR(F[d], sumF[d], 1e-13);
+    EXPECT_NEAR(M[d], sumM[d] - refxF[d], 1e-13);
+  }
+  // A pure couple: no net force, moment independent of the reference point.
+  fsi::accumulateLoads({{0, 1, 0}, {0, -1, 0}}, {{1, 0, 0}, {-1, 0, 0}}, {5, 7, 9}, F, M);
+  EXPECT_NEAR(F[0], 0.0, 1e-15);
+  EXPECT_NEAR(M[2], -2.0, 1e-14);
+}
+
+/// A body inside a block of fluid with hydrostatic initial pressure and no
+/// walls: the fluid-fluid pair forces cancel, so the fluid's total momentum
+/// rate less gravity must be minus the force on the body, and (without the
+/// non-central laminar term) likewise for the moment.
+template <int D>
+void thirdLaw() {
+  auto p = sphtest::params(D, 0.05);
+  p.fluid.q1 = 0.1;
+  p.fluid.q2 = 0.05;
+  sph::FluidBlock fb;
+  for (int d = 0; d < D; ++d) fb.box.max[d] = 0.6;
+  p.fluid_blocks = {fb};
+  p.gravity[D - 1] = -9.81;
+  fsi::BodySpec b;
+  for (int d = 0; d < D; ++d) {
+    b.box.min[d] = 0.2;
+    b.box.max[d] = 0.35;
+  }
+  b.density = 800.0;
+  b.layers = 2;
+  fsi::Coupler<D> c(p, {b});
+  // Stir the fluid: a few steps so that pressures and velocities vary.
+  for (int k = 0; k < 5; ++k) c.step();
+  const auto& P = c.fluid().particles();
+  const auto centre = c.body(0).position();
+  double F[3] = {}, M[3] = {}, scale = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!P.isFluid(i)) continue;
+    double f[3] = {}, r[3] = {};
+    for (int d = 0; d < D; ++d) {
+      f[d] = P.mass[i] * (P.a[d][i] - p.gravity[d]);
+      r[d] = P.x[d][i] - centre[d];
+      F[d] += f[d];
+      scale += std::abs(f[d]);
+    }
+    M[0] += r[1] * f[2] - r[2] * f[1];
+    M[1] += r[2] * f[0] - r[0] * f[2];
+    M[2] += r[0] * f[1] - r[1] * f[0];
+  }
+  const auto& L = c.loads(0);
+  ASSERT_GT(std::abs(L.force[0]) + std::abs(L.force[1]), 1e-6 * scale);  // a real load
+  // Pair terms in single precision: ~1e-6 of the summed magnitudes.
+  for (int d = 0; d < D; ++d) EXPECT_NEAR(F[d] + L.force[d], 0.0, 1e-5 * scale) << d;
+  EXPECT_NEAR(M[2] + L.moment[2], 0.0, 1e-5 * scale);
+}
+
+TEST(CouplerLoads, EqualAndOppositeToTheFluid2D) { thirdLaw<2>(); }
+TEST(CouplerLoads, EqualAndOppositeToTheFluid3D) { thirdLaw<3>(); }
+
+}  // namespace
