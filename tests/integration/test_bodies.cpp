@@ -1,0 +1,82 @@
+// Rigid bodies in water: the hydrostatic force on a fixed submerged box, and
+// a floating box settling at Archimedes' draft.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <fsi/Coupler.hpp>
+
+#include "support/CaseRun.hpp"
+
+namespace {
+
+sphfsi::app::Case shippedFullCase(const std::string& name) {
+  auto c = sphfsi::app::loadFullCase(sphtest::sourcePath("data/cases/" + name + ".toml"));
+  sph::validate(c.fluid);
+  return c;
+}
+
+TEST(Bodies, FixedSubmergedBoxFeelsBuoyancy) {
+  const auto c = shippedFullCase("submerged_box2d");
+  fsi::Coupler<2> coupler(c.fluid, c.bodies);
+  const auto& box = c.bodies.at(0).box;
+  const double area = (box.max[0] - box.min[0]) * (box.max[1] - box.min[1]);
+  const double buoyancy = c.fluid.fluid.rho0 * 9.81 * area;
+  double fx = 0, fy = 0, n = 0;
+  while (coupler.time() < c.fluid.numerics.end_time) {
+    coupler.step();
+    if (coupler.time() < 0.5) continue;  // pressure waves of the start settle first
+    fx += coupler.loads(0).force[0];
+    fy += coupler.loads(0).force[1];
+    n += 1;
+  }
+  fx /= n, fy /= n;
+  std::printf("submerged box: Fy = %.3f N/m (rho g A = %.3f), Fx = %.4f N/m\n", fy, buoyancy, fx);
+  // 3 %: the bound; the body surface is resolved to dp/2 (0.25 cm on
+  // a 10 x 6 cm box) and the force still carries acoustic oscillations.
+  EXPECT_NEAR(fy, buoyancy, 0.03 * buoyancy);
+  EXPECT_LT(std::abs(fx), 0.01 * buoyancy);  // symmetric: no net side force
+  EXPECT_EQ(coupler.body(0).position()[1], 0.09);  // fixed stays fixed, exactly
+}
+
+TEST(Bodies, FloatingBoxSettlesAtArchimedesDraft) {
+  const auto c = shippedFullCase("floating_box2d");
+  const auto& spec = c.bodies.at(0);
+  const double height = spec.box.max[1] - spec.box.min[1];
+  const double draftExact = spec.density / c.fluid.fluid.rho0 * height;
+  const double dp = c.fluid.numerics.spacing;
+  ASSERT_EQ(c.fluid.probes.at(0).name, "surface_far");
+  fsi::Coupler<2> coupler(c.fluid, c.bodies);
+  const double x0 = coupler.body(0).position()[0];
+  const double tEnd = c.fluid.numerics.end_time;
+  double draft = 0, n = 0, ymin = INFINITY, ymax = -INFINITY, early = 0;
+  double next = 0.0;
+  while (coupler.time() < tEnd) {
+    coupler.step();
+    if (coupler.time() < next) continue;
+    next += 0.01;
+    const double y = coupler.body(0).position()[1];
+    if (coupler.time() < 1.0) early = std::max(early, std::abs(y - 0.21));
+    if (coupler.time() < tEnd - 1.0) continue;
+    const double surface = sph::evaluateProbes(coupler.fluid()).at(0);
+    draft += surface - (y - 0.5 * height);
+    n += 1;
+    ymin = std::min(ymin, y);
+    ymax = std::max(ymax, y);
+  }
+  draft /= n;
+  const auto q = coupler.body(0).orientation();
+  const double angle = 2.0 * std::atan2(q[3], q[0]);
+  std::printf("floating box: draft %.5f m over the last 1 s (Archimedes %.5f), heave amplitude "
+              "%.5f m (first second %.5f), x drift %.5f m, angle %.4f rad\n",
+              draft, draftExact, 0.5 * (ymax - ymin), early, coupler.body(0).position()[0] - x0,
+              angle);
+  // 2 % of the draft or one particle spacing, whichever is larger (the bound).
+  EXPECT_NEAR(draft, draftExact, std::max(0.02 * draftExact, dp));
+  EXPECT_LT(0.5 * (ymax - ymin), 0.2 * early);            // the heave has decayed
+  EXPECT_LT(std::abs(coupler.body(0).position()[0] - x0), dp);  // no drift
+  EXPECT_LT(std::abs(angle), 0.05);
+}
+
+}  // namespace
