@@ -21,6 +21,8 @@ find_package(fmt REQUIRED)
 # headers include mpi.h, so MPI comes along.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PETSc REQUIRED IMPORTED_TARGET PETSc)
+# HDF5: the OpenMPI build PETSc uses (libhdf5-openmpi-dev), for load histories.
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
 find_package(MPI REQUIRED COMPONENTS CXX)
 
 # Warnings and the flags the pair loops need to vectorise: without

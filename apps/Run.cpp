@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fsi/Coupler.hpp>
 #include <fsi/Error.hpp>
+#include <fsi/LoadsH5.hpp>
 #include <sph/Error.hpp>
 #include <sph/Probes.hpp>
 #include <sph/Simulation.hpp>
@@ -68,7 +69,8 @@ void report(const sph::Simulation<D>& sim) {
 
 /// Per body: loads/<name>.csv (force and moment on the body, N and N m,
 /// world frame, moment about the body's centre of mass; totals, then the
-/// pressure and viscous parts) and loads/<name>_motion.csv (its state).
+/// pressure and viscous parts; the same in loads/<name>.h5) and
+/// loads/<name>_motion.csv (its state).
 template <int D>
 class BodyOutput {
 public:
@@ -84,6 +86,7 @@ public:
     for (std::size_t k = 0; k < c.bodyCount(); ++k) {
       const std::string& name = c.spec(k).name;
       loads_.push_back(std::make_unique<sph::io::CsvWriter>(dir / "loads" / (name + ".csv"), cols));
+      h5_.push_back(std::make_unique<fsi::LoadsH5>((dir / "loads" / (name + ".h5")).string(), cols));
       motion_.push_back(
           std::make_unique<sph::io::CsvWriter>(dir / "loads" / (name + "_motion.csv"), motion));
     }
@@ -96,6 +99,7 @@ public:
                             &L.force_viscous, &L.moment_viscous})
         row.insert(row.end(), v->begin(), v->end());
       loads_[k]->row(c_.time(), row);
+      h5_[k]->append(c_.time(), row);
       const fsi::RigidBody& b = c_.body(k);
       std::vector<double> m;
       for (double x : b.position()) m.push_back(x);
@@ -109,6 +113,7 @@ public:
 private:
   const fsi::Coupler<D>& c_;
   std::vector<std::unique_ptr<sph::io::CsvWriter>> loads_, motion_;
+  std::vector<std::unique_ptr<fsi::LoadsH5>> h5_;
 };
 
 template <int D>
@@ -198,6 +203,10 @@ void runD(const Case& cs, const RunOptions& opt) {
       sim.time(), sim.steps(), wall,
       static_cast<double>(n) * static_cast<double>(sim.steps()) / wall,
       1e6 * wall / (static_cast<double>(n) * static_cast<double>(sim.steps())));
+  if (coupler.bodyCount() > 0)
+    fmt::print("coupling  {:.2f} s of the run's {:.2f} s ({:.2f} %): load sums, body advance, "
+               "structure particle motion\n",
+               coupler.couplingSeconds(), wall, 100.0 * coupler.couplingSeconds() / wall);
   fmt::print("fluid     mass {:.9g} kg (change {:.3g}), {} particles lost through the domain\n",
              dg.fluid_mass, dg.fluid_mass - mass0, dg.lost_fluid);
   fmt::print("output    {} ({} frames){}\n", frames.collectionPath().string(), frames.frames(),

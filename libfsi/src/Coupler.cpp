@@ -1,5 +1,6 @@
 #include <fsi/Coupler.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -192,8 +193,21 @@ void Coupler<D>::step() {
   computeLoads();
 }
 
+namespace {
+/// Adds the wall time of its scope to a counter.
+struct ScopeTimer {
+  double& total;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  ~ScopeTimer() {
+    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+};
+}  // namespace
+
 template <int D>
 void Coupler<D>::move(double, double dt, sph::Particles<D>& p) {
+  if (bodies_.empty()) return;
+  ScopeTimer timer{couplingSeconds_};
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
     bodies_[k]->setLoad(loads_[k].force, loads_[k].moment);
     bodies_[k]->advance(dt);
@@ -212,6 +226,8 @@ void Coupler<D>::move(double, double dt, sph::Particles<D>& p) {
 
 template <int D>
 void Coupler<D>::computeLoads() {
+  if (bodies_.empty()) return;
+  ScopeTimer timer{couplingSeconds_};
   const auto& P = sim_->particles();
   const auto& fp = sim_->structurePressureForce();
   const auto& fv = sim_->structureViscousForce();

@@ -75,6 +75,9 @@ public:
   /// Loads from the last rate evaluation (the ones the next advance uses).
   const BodyLoads& loads(std::size_t k) const { return loads_[k]; }
   std::size_t structureParticles(std::size_t k) const { return count_[k]; }
+  /// Wall time spent in the coupling (load sums, body advance, particle
+  /// motion) since construction [s].
+  double couplingSeconds() const { return couplingSeconds_; }
 
 private:
   void computeLoads();
@@ -85,6 +88,7 @@ private:
   std::vector<BodyLoads> loads_;
   std::vector<std::size_t> count_;
   std::vector<Vec3> localById_;  ///< body coordinates of each structure particle, by id
+  double couplingSeconds_ = 0.0;
   std::unique_ptr<sph::Simulation<D>> sim_;
 };
 

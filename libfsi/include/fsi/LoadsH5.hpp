@@ -1,0 +1,27 @@
+#pragma once
+/// \file LoadsH5.hpp
+/// A load history in HDF5: one file, one extendible 2D dataset `loads`
+/// (rows = samples, columns as named by the string attribute `columns`,
+/// comma-separated, first column `t`), appended during the run and flushed
+/// after every row, so a running or crashed case leaves a readable file.
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fsi {
+
+class LoadsH5 {
+public:
+  LoadsH5(const std::string& path, const std::vector<std::string>& columns);
+  ~LoadsH5();
+  LoadsH5(const LoadsH5&) = delete;
+  LoadsH5& operator=(const LoadsH5&) = delete;
+  /// Appends one row: t, then one value per column after `t`.
+  void append(double t, const std::vector<double>& values);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fsi

@@ -1,0 +1,73 @@
+#include <fsi/LoadsH5.hpp>
+
+#include <hdf5.h>
+
+#include <fsi/Error.hpp>
+
+namespace fsi {
+
+struct LoadsH5::Impl {
+  std::string path;
+  hid_t file = -1, dset = -1;
+  hsize_t rows = 0, cols = 0;
+
+  void check(bool ok, const char* what) const {
+    if (!ok) throw Error("HDF5 loads file " + path + ": " + what + " failed");
+  }
+  ~Impl() {
+    if (dset >= 0) H5Dclose(dset);
+    if (file >= 0) H5Fclose(file);
+  }
+};
+
+LoadsH5::LoadsH5(const std::string& path, const std::vector<std::string>& columns)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& I = *impl_;
+  I.path = path;
+  I.cols = columns.size() + 1;
+  I.file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  I.check(I.file >= 0, "H5Fcreate");
+  const hsize_t dims[2] = {0, I.cols}, maxdims[2] = {H5S_UNLIMITED, I.cols};
+  const hsize_t chunk[2] = {256, I.cols};
+  const hid_t space = H5Screate_simple(2, dims, maxdims);
+  const hid_t props = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(props, 2, chunk);
+  I.dset = H5Dcreate2(I.file, "loads", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, props, H5P_DEFAULT);
+  H5Pclose(props);
+  H5Sclose(space);
+  I.check(I.dset >= 0, "H5Dcreate2");
+  std::string names = "t";
+  for (const auto& c : columns) names += "," + c;
+  const hid_t str = H5Tcopy(H5T_C_S1);
+  H5Tset_size(str, names.size());
+  const hid_t aspace = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(I.dset, "columns", str, aspace, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t w = H5Awrite(attr, str, names.c_str());
+  H5Aclose(attr);
+  H5Sclose(aspace);
+  H5Tclose(str);
+  I.check(w >= 0, "writing the columns attribute");
+}
+
+LoadsH5::~LoadsH5() = default;
+
+void LoadsH5::append(double t, const std::vector<double>& values) {
+  Impl& I = *impl_;
+  if (values.size() + 1 != I.cols) throw Error("HDF5 loads file " + I.path + ": wrong row length");
+  std::vector<double> row{t};
+  row.insert(row.end(), values.begin(), values.end());
+  const hsize_t newdims[2] = {I.rows + 1, I.cols};
+  I.check(H5Dset_extent(I.dset, newdims) >= 0, "H5Dset_extent");
+  const hid_t fspace = H5Dget_space(I.dset);
+  const hsize_t start[2] = {I.rows, 0}, count[2] = {1, I.cols};
+  H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr);
+  const hid_t mspace = H5Screate_simple(2, count, nullptr);
+  const herr_t w = H5Dwrite(I.dset, H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, row.data());
+  H5Sclose(mspace);
+  H5Sclose(fspace);
+  I.check(w >= 0, "H5Dwrite");
+  H5Fflush(I.file, H5F_SCOPE_LOCAL);
+  ++I.rows;
+}
+
+}  // namespace fsi

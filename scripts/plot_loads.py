@@ -1,0 +1,112 @@
+#!/usr/bin/python3
+"""Force on the Yeh-Petroff column against the experiment.
+
+Reads RUN/loads/<body>.csv (column Fx), smooths it with a centred moving
+average (--window, default 0.04 s: the SPH force carries acoustic noise; the
+digitized experiment is itself a band of that width), aligns it once on the
+time the force first exceeds 5 N (the experiment's time origin is not the
+gate release), prints the metrics of the validation (peak, plateau mean over
+0.55-0.9 s, time and value of the minimum, RMS error over 0-2 s) and writes
+a PNG. Uses Debian's python3-matplotlib:
+    /usr/bin/python3 scripts/plot_loads.py output/yeh_petroff3d --body column
+"""
+import argparse
+import csv
+import math
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REF = os.path.join(HERE, "..", "data", "validation", "yeh_petroff")
+REFS = [("yeh_petroff_force_raad_bidoae_fig18_pysph.csv", "experiment (Raad & Bidoae fig. 18)"),
+        ("yeh_petroff_force_anuga.csv", "experiment (ANUGA digitization)")]
+
+
+def read(path, col=None):
+    with open(path) as f:
+        rows = list(csv.reader(line for line in f if not line.startswith("#")))
+    j = rows[0].index(col) if col else 1
+    pts = sorted((float(r[0]), float(r[j])) for r in rows[1:])
+    return [p[0] for p in pts], [p[1] for p in pts]
+
+
+def smooth(t, f, window):
+    out, lo, hi, s = [], 0, 0, 0.0
+    for ti in t:
+        while hi < len(t) and t[hi] <= ti + 0.5 * window:
+            s += f[hi]
+            hi += 1
+        while t[lo] < ti - 0.5 * window:
+            s -= f[lo]
+            lo += 1
+        out.append(s / (hi - lo))
+    return out
+
+
+def interp(xs, ys, x):
+    if x <= xs[0]:
+        return ys[0]
+    for i in range(len(xs) - 1):
+        if xs[i] <= x <= xs[i + 1]:
+            return ys[i] + (ys[i + 1] - ys[i]) * (x - xs[i]) / max(xs[i + 1] - xs[i], 1e-12)
+    return ys[-1]
+
+
+def first_above(t, f, level):
+    return next(ti for ti, fi in zip(t, f) if fi > level)
+
+
+def metrics(t, f, et, ef):
+    """t, f: aligned simulation; et, ef: experiment (binned)."""
+    peak = max(fi for ti, fi in zip(t, f) if ti <= 2.0)
+    plateau = [fi for ti, fi in zip(t, f) if 0.55 <= ti <= 0.9]
+    late = [(fi, ti) for ti, fi in zip(t, f) if 1.0 <= ti <= 2.0]
+    fmin, tmin = min(late)
+    sq = [(interp(t, f, x) - y) ** 2 for x, y in zip(et, ef) if 0.0 <= x <= 2.0]
+    return peak, sum(plateau) / len(plateau), fmin, tmin, math.sqrt(sum(sq) / len(sq))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("run")
+    ap.add_argument("--body", default="column")
+    ap.add_argument("--window", type=float, default=0.04)
+    ap.add_argument("--out")
+    a = ap.parse_args()
+    t, f = read(os.path.join(a.run, "loads", a.body + ".csv"), "Fx")
+    fs = smooth(t, f, a.window)
+    et, ef = read(os.path.join(REF, REFS[0][0]))
+    eb = smooth(et, ef, a.window)
+    shift = first_above(et, eb, 5.0) - first_above(t, fs, 5.0)
+    ta = [x + shift for x in t]
+    peak, plateau, fmin, tmin, rms = metrics(ta, fs, et, ef)
+    epeak, eplateau, efmin, etmin, _ = metrics(et, eb, et, ef)
+    print("alignment shift: %+.3f s (simulation time + shift = experiment time)" % shift)
+    print("peak          %6.1f N   experiment %6.1f N  (%+.0f %%)" % (peak, epeak, 100 * (peak / epeak - 1)))
+    print("plateau mean  %6.1f N   experiment %6.1f N  (%+.0f %%)" % (plateau, eplateau,
+                                                                   100 * (plateau / eplateau - 1)))
+    print("minimum       %6.1f N at %.2f s   experiment %6.1f N at %.2f s" % (fmin, tmin, efmin, etmin))
+    print("RMS error 0-2 s %.1f N (%.0f %% of the experiment's peak)" % (rms, 100 * rms / epeak))
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for name, label in REFS:
+        rt, rf = read(os.path.join(REF, name))
+        ax.plot(rt, rf, ".", ms=3, alpha=0.5, label=label)
+    ax.plot(ta, f, "-", color="0.7", lw=0.6, label="sphfsi (raw)")
+    ax.plot(ta, fs, "-", color="C3", lw=1.6, label="sphfsi (%.2f s average)" % a.window)
+    ax.set_xlim(0, 2.5)
+    ax.set_xlabel("t [s] (simulation aligned on F = 5 N, shift %+.3f s)" % shift)
+    ax.set_ylabel("Fx on the column [N]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    out = a.out or os.path.join(a.run, "force.png")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    print("wrote", out)
+
+
+if __name__ == "__main__":
+    main()
