@@ -190,52 +190,75 @@ struct Target {
   Real rho = 1, prho2 = 0, c = 0;
 };
 
+/// The terms of eq. (5) between a target and neighbour j of the buffer,
+/// shared by the fluid and the structure loops: relative position and
+/// velocity, m_j F_ij, the pressure sum p_i/rho_i^2 + p_j/rho_j^2, the
+/// artificial viscosity Pi_ij (6)-(7), mu_ij, and the laminar coefficient
+/// m_j F_ij 2 mu / (rho_i rho_j) r^2 / (r^2 + eta^2). Inlined into the loops.
+struct PairTerms {
+  Real dx, dy, dz, ux, uy, uz, vdx, mF, psum, pi, mu, lam;
+};
+
+/// Raw pointers into a neighbour buffer, taken once per loop (through the
+/// vectors g++ reloads them every iteration and the loop runs 3x slower).
+template <int D>
+struct BufferView {
+  const Real *x, *y, *z, *vx, *vy, *vz, *rho, *prho2, *c, *m;
+  explicit BufferView(const NeighborBuffer<D>& B)
+      : x(B.x[0].data()),
+        y(B.x[1].data()),
+        z(B.x[D - 1].data()),
+        vx(B.v[0].data()),
+        vy(B.v[1].data()),
+        vz(B.v[D - 1].data()),
+        rho(B.rho.data()),
+        prho2(B.prho2.data()),
+        c(B.c.data()),
+        m(B.m.data()) {}
+};
+
+template <int D, class K>
+inline PairTerms pairTerms(const K& kern, const PairConsts& pc, const BufferView<D>& b,
+                           const Target<D>& ti, Real visc_i, std::size_t j) {
+  PairTerms t;
+  t.dx = ti.x[0] - b.x[j];
+  t.dy = ti.x[1] - b.y[j];
+  t.dz = D == 3 ? ti.x[2] - b.z[j] : Real(0);
+  const Real r2 = t.dx * t.dx + t.dy * t.dy + t.dz * t.dz;
+  const Real F = r2 < pc.supp2 ? kern.F(std::sqrt(r2)) : Real(0);
+  t.ux = ti.v[0] - b.vx[j];
+  t.uy = ti.v[1] - b.vy[j];
+  t.uz = D == 3 ? ti.v[2] - b.vz[j] : Real(0);
+  t.vdx = t.ux * t.dx + t.uy * t.dy + t.uz * t.dz;
+  const Real inv = Real(1) / (r2 + pc.eta2);
+  t.mu = avMu(pc.h, t.vdx, r2);
+  t.pi =
+      avPi(pc.q1, pc.q2, t.mu, t.vdx, Real(0.5) * (ti.c + b.c[j]), Real(0.5) * (ti.rho + b.rho[j]));
+  t.mF = b.m[j] * F;
+  t.psum = ti.prho2 + b.prho2[j];
+  t.lam = t.mF * visc_i / b.rho[j] * r2 * inv;
+  return t;
+}
+
 /// Momentum (5) with artificial viscosity (6)-(7), laminar viscosity
 /// (Morris et al. 1997) and continuity for one fluid particle over the
 /// buffer. Returns the max |mu_ij| for the time-step limit.
 template <int D, class K>
 Real fluidRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B, const Target<D> ti,
                 double* acc, double& drho) {
-  const Real* bx = B.x[0].data();
-  const Real* by = B.x[1].data();
-  const Real* bz = D == 3 ? B.x[2].data() : nullptr;
-  const Real* bvx = B.v[0].data();
-  const Real* bvy = B.v[1].data();
-  const Real* bvz = D == 3 ? B.v[2].data() : nullptr;
-  const Real* brho = B.rho.data();
-  const Real* bp = B.prho2.data();
-  const Real* bc = B.c.data();
-  const Real* bm = B.m.data();
-  const Real x0 = ti.x[0], x1 = ti.x[1], x2 = ti.x[2];
-  const Real v0 = ti.v[0], v1 = ti.v[1], v2 = ti.v[2];
-  const Real rhoi = ti.rho, prho2i = ti.prho2, ci = ti.c;
-  const Real visc_i = pc.visc2 / rhoi;
+  const Real visc_i = pc.visc2 / ti.rho;
+  const BufferView<D> b(B);
   Real ax = 0, ay = 0, az = 0, dr = 0, mm = 0;
   const std::size_t n = B.n;
 #pragma omp simd reduction(+ : ax, ay, az, dr) reduction(max : mm)
   for (std::size_t j = 0; j < n; ++j) {
-    const Real dx = x0 - bx[j];
-    const Real dy = x1 - by[j];
-    const Real dz = D == 3 ? x2 - bz[j] : Real(0);
-    const Real r2 = dx * dx + dy * dy + dz * dz;
-    const Real r = std::sqrt(r2);
-    const Real F = r2 < pc.supp2 ? kern.F(r) : Real(0);
-    const Real ux = v0 - bvx[j];
-    const Real uy = v1 - bvy[j];
-    const Real uz = D == 3 ? v2 - bvz[j] : Real(0);
-    const Real vdx = ux * dx + uy * dy + uz * dz;
-    const Real inv = Real(1) / (r2 + pc.eta2);
-    const Real mu = avMu(pc.h, vdx, r2);
-    const Real pi =
-        avPi(pc.q1, pc.q2, mu, vdx, Real(0.5) * (ci + bc[j]), Real(0.5) * (rhoi + brho[j]));
-    const Real mF = bm[j] * F;
-    const Real s = mF * (prho2i + bp[j] + pi);
-    const Real lam = mF * visc_i / brho[j] * r2 * inv;
-    dr += mF * vdx;
-    ax += lam * ux - s * dx;
-    ay += lam * uy - s * dy;
-    az += lam * uz - s * dz;
-    const Real amu = F != Real(0) ? std::abs(mu) : Real(0);
+    const PairTerms t = pairTerms<D>(kern, pc, b, ti, visc_i, j);
+    const Real s = t.mF * (t.psum + t.pi);
+    dr += t.mF * t.vdx;
+    ax += t.lam * t.ux - s * t.dx;
+    ay += t.lam * t.uy - s * t.dy;
+    az += t.lam * t.uz - s * t.dz;
+    const Real amu = t.mF != Real(0) ? std::abs(t.mu) : Real(0);
     mm = amu > mm ? amu : mm;
   }
   acc[0] = ax;
@@ -252,50 +275,26 @@ Real fluidRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B, c
 template <int D, class K>
 void structureRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B,
                     const Target<D> ti, double* accP, double* accV, double& drho) {
-  const Real* bx = B.x[0].data();
-  const Real* by = B.x[1].data();
-  const Real* bz = D == 3 ? B.x[2].data() : nullptr;
-  const Real* bvx = B.v[0].data();
-  const Real* bvy = B.v[1].data();
-  const Real* bvz = D == 3 ? B.v[2].data() : nullptr;
-  const Real* brho = B.rho.data();
-  const Real* bp = B.prho2.data();
-  const Real* bc = B.c.data();
-  const Real* bm = B.m.data();
+  const Real visc_i = pc.visc2 / ti.rho;
+  const BufferView<D> b(B);
   const Real* bf = B.fluid.data();
-  const Real x0 = ti.x[0], x1 = ti.x[1], x2 = ti.x[2];
-  const Real v0 = ti.v[0], v1 = ti.v[1], v2 = ti.v[2];
-  const Real rhoi = ti.rho, prho2i = ti.prho2, ci = ti.c;
-  const Real visc_i = pc.visc2 / rhoi;
   Real px = 0, py = 0, pz = 0, qx = 0, qy = 0, qz = 0, dr = 0;
   const std::size_t n = B.n;
 #pragma omp simd reduction(+ : px, py, pz, qx, qy, qz, dr)
   for (std::size_t j = 0; j < n; ++j) {
-    const Real dx = x0 - bx[j];
-    const Real dy = x1 - by[j];
-    const Real dz = D == 3 ? x2 - bz[j] : Real(0);
-    const Real r2 = dx * dx + dy * dy + dz * dz;
-    const Real r = std::sqrt(r2);
-    const Real F = r2 < pc.supp2 ? kern.F(r) : Real(0);
-    const Real ux = v0 - bvx[j];
-    const Real uy = v1 - bvy[j];
-    const Real uz = D == 3 ? v2 - bvz[j] : Real(0);
-    const Real vdx = ux * dx + uy * dy + uz * dz;
-    const Real inv = Real(1) / (r2 + pc.eta2);
-    const Real mu = avMu(pc.h, vdx, r2);
-    const Real pi =
-        avPi(pc.q1, pc.q2, mu, vdx, Real(0.5) * (ci + bc[j]), Real(0.5) * (rhoi + brho[j]));
-    const Real mF = bm[j] * bf[j] * F;  // fluid neighbours only
-    const Real sp = mF * (prho2i + bp[j]);
-    const Real sv = mF * pi;
-    const Real lam = mF * visc_i / brho[j] * r2 * inv;
-    dr += mF * vdx;
-    px -= sp * dx;
-    py -= sp * dy;
-    pz -= sp * dz;
-    qx += lam * ux - sv * dx;
-    qy += lam * uy - sv * dy;
-    qz += lam * uz - sv * dz;
+    const PairTerms t = pairTerms<D>(kern, pc, b, ti, visc_i, j);
+    const Real f = bf[j];  // 1 for fluid neighbours, 0 otherwise: exact masking
+    const Real mF = t.mF * f;
+    const Real sp = mF * t.psum;
+    const Real sv = mF * t.pi;
+    const Real lam = t.lam * f;
+    dr += mF * t.vdx;
+    px -= sp * t.dx;
+    py -= sp * t.dy;
+    pz -= sp * t.dz;
+    qx += lam * t.ux - sv * t.dx;
+    qy += lam * t.uy - sv * t.dy;
+    qz += lam * t.uz - sv * t.dz;
   }
   accP[0] = px;
   accP[1] = py;
