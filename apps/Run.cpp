@@ -56,7 +56,10 @@ void report(const sph::Simulation<D>& sim) {
           : fmt::format(", x {:g} between fluid and boundary", p.fluid.boundary_viscosity),
       p.fluid.viscosity);
   fmt::print("boundary  {}\n", p.numerics.boundary == sph::BoundaryType::Modified
-                                   ? "modified dynamic (mDBC: density from each ghost node)"
+                                   ? (p.numerics.mdbc_tension
+                                          ? "modified dynamic (mDBC: density from each ghost node)"
+                                          : "modified dynamic (mDBC: density from each ghost "
+                                            "node, held at rho0 or above)")
                                    : "dynamic (density from continuity)");
   if (p.numerics.density_diffusion > 0.0)
     fmt::print(

@@ -615,6 +615,7 @@ void Simulation<D>::applyModifiedBoundary() {
   constexpr int N = D + 1;
   constexpr double kDetLimit = 1e-3;  // English et al. 2022; A is dimensionless
   const double rho0 = eos_.rho0;
+  const bool tension = params_.numerics.mdbc_tension;
   const double supp = 2.0 * h_;
   const std::int64_t n = static_cast<std::int64_t>(pts_.size());
   // Fluid particles before index k (particles are sorted by cell): lets the
@@ -673,7 +674,7 @@ void Simulation<D>::applyModifiedBoundary() {
           rho = b0 / a00;
         }
       }
-      pts_.rho[i] = rho;
+      pts_.rho[i] = tension ? rho : std::max(rho, rho0);
     }
   };
   if (params_.numerics.kernel == KernelType::CubicSpline)

@@ -38,6 +38,7 @@ cfl = 0.25
 max_dt = 1e-4
 shepard_every = 20
 boundary = "mdbc"
+mdbc_tension = false
 end_time = 1.5
 
 [physics]
@@ -182,6 +183,7 @@ TEST(CaseFile, Full2DFile) {
   EXPECT_DOUBLE_EQ(p.numerics.max_dt, 1e-4);
   EXPECT_EQ(p.numerics.shepard_every, 20);
   EXPECT_EQ(p.numerics.boundary, sph::BoundaryType::Modified);
+  EXPECT_FALSE(p.numerics.mdbc_tension);
   EXPECT_DOUBLE_EQ(p.numerics.end_time, 1.5);
 
   EXPECT_DOUBLE_EQ(p.gravity[0], 0.5);
@@ -321,6 +323,7 @@ TEST(CaseFile, DefaultsComeFromParams) {
   EXPECT_EQ(p.numerics.shepard_every, nd.shepard_every);
   EXPECT_EQ(p.numerics.boundary, sph::BoundaryType::Dynamic);
   EXPECT_EQ(nd.boundary, sph::BoundaryType::Dynamic);  // the paper's boundary unless asked
+  EXPECT_TRUE(nd.mdbc_tension);  // mDBC as English et al. unless asked
   EXPECT_EQ(p.gravity, d.gravity);
   EXPECT_EQ(p.output.frame_interval, 0.0);
   EXPECT_EQ(p.output.probe_interval, 0.0);
@@ -362,7 +365,7 @@ TEST(CaseFile, UnknownNestedKey) {
                   at(text, "spacng") +
                       "1: error: unknown key 'numerics.spacng' in [numerics] (known: spacing, "
                       "kernel, h_factor, cfl, max_dt, shepard_every, density_diffusion, "
-                      "boundary, end_time)");
+                      "boundary, mdbc_tension, end_time)");
   // A misspelt required key is reported as unknown, not as missing.
   const std::string typo = replaced(kMinimal2D, "spacing", "spacng");
   EXPECT_CONTAINS(errorOf(typo), "unknown key 'numerics.spacng' in [numerics]");
@@ -480,6 +483,15 @@ TEST(CaseFile, OutOfRange) {
   EXPECT_CONTAINS(errorOf(bnd), at(bnd, "boundary") +
                                     "12: error: key 'numerics.boundary': must be \"dynamic\" "
                                     "or \"mdbc\", got \"ghost\"");
+  // mdbc_tension means nothing to the dynamic boundary: said, not ignored.
+  const std::string ten =
+      replaced(kMinimal2D, "end_time = 1.0", "end_time = 1.0\nmdbc_tension = false");
+  EXPECT_CONTAINS(errorOf(ten), at(ten, "mdbc_tension") +
+                                    "1: error: key 'numerics.mdbc_tension': applies only with "
+                                    "boundary = \"mdbc\"");
+  const std::string tenType = replaced(kMinimal2D, "end_time = 1.0",
+                                       "end_time = 1.0\nboundary = \"mdbc\"\nmdbc_tension = 0");
+  EXPECT_CONTAINS(errorOf(tenType), "key 'numerics.mdbc_tension': expected a boolean");
   const std::string probe = appended(kMinimal2D, "[[probe]]\nname = \"a\"\ntype = \"speed\"\n");
   EXPECT_CONTAINS(errorOf(probe), at(probe, "type = \"speed") +
                                       "8: error: key 'probe[0].type': must be one of \"pressure\", "

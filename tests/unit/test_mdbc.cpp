@@ -89,6 +89,39 @@ void linearFieldIsReproduced() {
 TEST(Mdbc, ReproducesALinearDensityField2D) { linearFieldIsReproduced<2>(); }
 TEST(Mdbc, ReproducesALinearDensityField3D) { linearFieldIsReproduced<3>(); }
 
+// Without tension (mdbc_tension = false) the same extrapolation is held at
+// rho0 or above: the walls where the linear field reads below rho0 (the
+// left wall and the top of the side walls) push with zero pressure instead
+// of pulling, the rest read the field as before.
+TEST(Mdbc, WithoutTensionTheDensityIsHeldAtRho0) {
+  sph::CaseParams p = tankCase(2, 0.2);
+  p.numerics.mdbc_tension = false;
+  sph::Particles<2> P = sph::buildParticles<2>(p, sph::makeEos(p.fluid));
+  for (std::size_t i = 0; i < P.size(); ++i) P.rho[i] = P.isFluid(i) ? linear(P, i) : 1010.0;
+  const sph::Simulation<2> sim(p, P);
+  const auto& S = sim.particles();
+  int held = 0, linearRead = 0;
+  for (std::size_t i = 0; i < S.size(); ++i) {
+    if (S.isFluid(i)) continue;
+    bool inside = true;
+    for (int d = 0; d < 2; ++d) {
+      const double gx = S.x[d][i] + S.ghost[d][i];
+      inside = inside && gx >= 0.0 && gx <= 0.2;
+    }
+    if (!inside) continue;
+    const double f = linear(S, i);
+    if (f < 1000.0 - 1e-6) {
+      EXPECT_EQ(S.rho[i], 1000.0) << "wall particle at " << S.x[0][i] << ", " << S.x[1][i];
+      ++held;
+    } else {
+      EXPECT_NEAR(S.rho[i], f, 1e-9 * 1000.0);  // as in ReproducesALinearDensityField
+      ++linearRead;
+    }
+  }
+  EXPECT_GT(held, 20);
+  EXPECT_GT(linearRead, 20);
+}
+
 // A single layer of water on the bed (the wet bed of a dam break at its
 // coarsest): the moment matrix is near singular there, and the estimate
 // must still be the layer's (uniform) density, not a blown-up extrapolation.

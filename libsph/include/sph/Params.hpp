@@ -52,6 +52,10 @@ struct NumericsParams {
   /// equation, the paper's) or modified dynamic (mDBC, English et al. 2022:
   /// density extrapolated from the fluid at each particle's ghost node).
   BoundaryType boundary = BoundaryType::Dynamic;
+  /// mDBC only: whether a wall's extrapolated density may fall below rho0
+  /// (tension: the wall pulls on the fluid). false holds it at rho0 or
+  /// above, as the dynamic boundary always does.
+  bool mdbc_tension = true;
   double end_time = 0.0;  ///< simulated time [s]
 };
 
