@@ -323,7 +323,7 @@ TEST(CaseFile, DefaultsComeFromParams) {
   EXPECT_EQ(p.numerics.shepard_every, nd.shepard_every);
   EXPECT_EQ(p.numerics.boundary, sph::BoundaryType::Dynamic);
   EXPECT_EQ(nd.boundary, sph::BoundaryType::Dynamic);  // the paper's boundary unless asked
-  EXPECT_TRUE(nd.mdbc_tension);  // mDBC as English et al. unless asked
+  EXPECT_TRUE(nd.mdbc_tension);                        // mDBC as English et al. unless asked
   EXPECT_EQ(p.gravity, d.gravity);
   EXPECT_EQ(p.output.frame_interval, 0.0);
   EXPECT_EQ(p.output.probe_interval, 0.0);
