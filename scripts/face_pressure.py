@@ -13,13 +13,9 @@ downwards). Reads the frames `sphfsi run` writes; uses Debian's
 python3-numpy:
     /usr/bin/python3 scripts/face_pressure.py output/yeh_petroff3d 0.01 16
 """
-import argparse
-import glob
 import os
 
-import numpy as np
-
-from standoff import read_vtp
+from standoff import frame_args, read_vtp
 
 RHO0_G = 1000.0 * 9.81
 STRIPS = [  # (label, x0, x1, y0, y1) [m]
@@ -30,21 +26,12 @@ STRIPS = [  # (label, x0, x1, y0, y1) [m]
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("run")
-    ap.add_argument("spacing", type=float)
-    ap.add_argument("frames", type=int, nargs="+")
-    a = ap.parse_args()
+    a, frames = frame_args(__doc__)
     dp = a.spacing
-    files = sorted(glob.glob(os.path.join(a.run, "frames", "*.vtp")))
-    if not files:
-        raise SystemExit(f"{a.run}: no frames/*.vtp")
-    for fr in a.frames:
-        if fr >= len(files):
-            raise SystemExit(f"{a.run}: frame {fr} asked, {len(files)} written")
-        d = read_vtp(files[fr])
+    for fr, path in frames:
+        d = read_vtp(path)
         x, p, fluid = d["Points"], d["pressure"], d["kind"] == 0
-        print(f"frame {fr} ({os.path.basename(files[fr])})")
+        print(f"frame {fr} ({os.path.basename(path)})")
         for label, x0, x1, y0, y1 in STRIPS:
             s = fluid & (x[:, 0] >= x0) & (x[:, 0] < x1) & (x[:, 1] >= y0) & (x[:, 1] < y1)
             depth = s.sum() * dp**3 / ((x1 - x0) * (y1 - y0))

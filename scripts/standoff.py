@@ -45,15 +45,27 @@ def read_vtp(path):
     return out
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+def frame_args(doc):
+    """Parses `RUN SPACING FRAME...` (the command line of the frame scripts)
+    and returns the arguments and the (frame index, .vtp path) pairs asked."""
+    ap = argparse.ArgumentParser(description=doc.split("\n")[0])
     ap.add_argument("run")
     ap.add_argument("spacing", type=float)
     ap.add_argument("frames", type=int, nargs="+")
     a = ap.parse_args()
     files = sorted(glob.glob(os.path.join(a.run, "frames", "*.vtp")))
+    if not files:
+        raise SystemExit(f"{a.run}: no frames/*.vtp")
     for fr in a.frames:
-        d = read_vtp(files[fr])
+        if not 0 <= fr < len(files):
+            raise SystemExit(f"{a.run}: frame {fr} asked, {len(files)} written")
+    return a, [(fr, files[fr]) for fr in a.frames]
+
+
+def main():
+    a, frames = frame_args(__doc__)
+    for fr, path in frames:
+        d = read_vtp(path)
         x, fluid = d["Points"], d["kind"] == 0
         face = fluid & (x[:, 1] > 0.26) & (x[:, 1] < 0.34) & (x[:, 2] > 0.02) & (x[:, 2] < 0.06) \
             & (x[:, 0] < 0.9) & (x[:, 0] > 0.85)
