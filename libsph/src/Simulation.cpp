@@ -73,6 +73,15 @@ struct PairConsts {
   Real diff, kH, gx, gy, gz;
 };
 
+/// out[k] = number of fluid particles among 0..k-1 (particles sorted by
+/// cell, so a run of indices is a run of cells).
+template <int D>
+void countFluidBefore(const Particles<D>& P, std::vector<std::uint32_t>& out) {
+  out.resize(P.size() + 1);
+  out[0] = 0;
+  for (std::size_t k = 0; k < P.size(); ++k) out[k + 1] = out[k] + (P.isFluid(k) ? 1u : 0u);
+}
+
 /// The fields the pair loops read, copied once per pass in sorted order
 /// into arrays padded by kSimdPad entries, so that the buffer fill may copy
 /// whole chunks past the end of a run. Positions stay in double here.
@@ -115,10 +124,7 @@ struct Packed {
       rho[i] = 1;
       prho2[i] = c[i] = m[i] = fluid[i] = 0;
     }
-    fluidBefore.resize(n + 1);
-    fluidBefore[0] = 0;
-    for (std::size_t i = 0; i < n; ++i)
-      fluidBefore[i + 1] = fluidBefore[i] + (P.isFluid(i) ? 1u : 0u);
+    countFluidBefore(P, fluidBefore);
   }
   std::size_t bytes() const {
     return D * x[0].capacity() * sizeof(double) + (D + 5) * rho.capacity() * sizeof(Real) +
@@ -621,10 +627,7 @@ void Simulation<D>::applyModifiedBoundary() {
   // Fluid particles before index k (particles are sorted by cell): lets the
   // search skip rows of cells without fluid, most of them at dry walls.
   std::vector<std::uint32_t>& fluidBefore = impl_->scratch32u;
-  fluidBefore.resize(pts_.size() + 1);
-  fluidBefore[0] = 0;
-  for (std::size_t k = 0; k < pts_.size(); ++k)
-    fluidBefore[k + 1] = fluidBefore[k] + (pts_.isFluid(k) ? 1u : 0u);
+  countFluidBefore(pts_, fluidBefore);
   auto run = [&](const auto& kern) {
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::int64_t ii = 0; ii < n; ++ii) {
