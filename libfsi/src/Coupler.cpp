@@ -43,23 +43,32 @@ bool insideShape(const BodySpec& b, const std::array<double, D>& x, double grow)
   return r2 <= (b.radius + grow) * (b.radius + grow);
 }
 
+/// A point's distances in a cylinder (a disc in 2D): r from the axis, the
+/// radial depth radius - r, and the axial depth to the nearer end cap
+/// (infinite in 2D).
+struct CylinderDepths {
+  double r, radial, axial;
+};
+template <int D>
+CylinderDepths cylinderDepths(const BodySpec& b, const std::array<double, D>& x) {
+  double r2 = 0.0;
+  for (int d = 0; d < D; ++d)
+    if (!(D == 3 && d == b.axis)) r2 += (x[d] - b.centre[d]) * (x[d] - b.centre[d]);
+  const double r = std::sqrt(r2);
+  const double axial = D == 3 ? 0.5 * b.length - std::abs(x[b.axis] - b.centre[b.axis]) : INFINITY;
+  return {r, b.radius - r, axial};
+}
+
 /// Distance from a point inside the shape to its surface.
 template <int D>
 double depthInShape(const BodySpec& b, const std::array<double, D>& x) {
-  double depth = INFINITY;
   if (b.shape == BodySpec::Shape::Box) {
+    double depth = INFINITY;
     for (int d = 0; d < D; ++d) depth = std::min({depth, x[d] - b.box.min[d], b.box.max[d] - x[d]});
     return depth;
   }
-  double r2 = 0.0;
-  for (int d = 0; d < D; ++d) {
-    if (D == 3 && d == b.axis) {
-      depth = std::min(depth, 0.5 * b.length - std::abs(x[d] - b.centre[d]));
-      continue;
-    }
-    r2 += (x[d] - b.centre[d]) * (x[d] - b.centre[d]);
-  }
-  return std::min(depth, b.radius - std::sqrt(r2));
+  const CylinderDepths c = cylinderDepths<D>(b, x);
+  return std::min(c.axial, c.radial);
 }
 
 /// The mDBC ghost offset of a point inside the shape: twice the vector to
@@ -68,16 +77,12 @@ template <int D>
 std::array<double, D> ghostInShape(const BodySpec& b, const std::array<double, D>& x) {
   if (b.shape == BodySpec::Shape::Box) return sph::ghostInsideBox<D>(b.box, x);
   std::array<double, D> g{};
-  double r2 = 0.0;
-  for (int d = 0; d < D; ++d)
-    if (!(D == 3 && d == b.axis)) r2 += (x[d] - b.centre[d]) * (x[d] - b.centre[d]);
-  const double r = std::sqrt(r2), radial = b.radius - r;
-  const double axial = D == 3 ? 0.5 * b.length - std::abs(x[b.axis] - b.centre[b.axis]) : INFINITY;
-  if (axial < radial) {
-    g[b.axis] = 2.0 * axial * (x[b.axis] >= b.centre[b.axis] ? 1.0 : -1.0);
-  } else if (r > 0.0) {
+  const CylinderDepths c = cylinderDepths<D>(b, x);
+  if (c.axial < c.radial) {
+    g[b.axis] = 2.0 * c.axial * (x[b.axis] >= b.centre[b.axis] ? 1.0 : -1.0);
+  } else if (c.r > 0.0) {
     for (int d = 0; d < D; ++d)
-      if (!(D == 3 && d == b.axis)) g[d] = 2.0 * radial * (x[d] - b.centre[d]) / r;
+      if (!(D == 3 && d == b.axis)) g[d] = 2.0 * c.radial * (x[d] - b.centre[d]) / c.r;
   }
   return g;
 }
