@@ -55,12 +55,11 @@ void report(const sph::Simulation<D>& sim) {
           ? std::string()
           : fmt::format(", x {:g} between fluid and boundary", p.fluid.boundary_viscosity),
       p.fluid.viscosity);
-  fmt::print("boundary  {}\n", p.numerics.boundary == sph::BoundaryType::Modified
-                                   ? (p.numerics.mdbc_tension
-                                          ? "modified dynamic (mDBC: density from each ghost node)"
-                                          : "modified dynamic (mDBC: density from each ghost "
-                                            "node, held at rho0 or above)")
-                                   : "dynamic (density from continuity)");
+  if (p.numerics.boundary == sph::BoundaryType::Modified)
+    fmt::print("boundary  modified dynamic (mDBC: density from each ghost node{})\n",
+               p.numerics.mdbc_tension ? "" : ", held at rho0 or above");
+  else
+    fmt::print("boundary  dynamic (density from continuity)\n");
   if (p.numerics.density_diffusion > 0.0)
     fmt::print(
         "diffusion density diffusion delta = {:g} (Molteni-Colagrossi, hydrostatic part "

@@ -40,6 +40,17 @@ double linear(const sph::Particles<D>& P, std::size_t i) {
   return r;
 }
 
+/// Whether particle i's ghost node lies within the tankCase water's plan
+/// and depth (all of [0, 0.2] in every dimension).
+template <int D>
+bool ghostInWater(const sph::Particles<D>& S, std::size_t i) {
+  for (int d = 0; d < D; ++d) {
+    const double gx = S.x[d][i] + S.ghost[d][i];
+    if (gx < 0.0 || gx > 0.2) return false;
+  }
+  return true;
+}
+
 template <int D>
 void linearFieldIsReproduced() {
   const sph::CaseParams p = tankCase(D, 0.2);
@@ -65,12 +76,7 @@ void linearFieldIsReproduced() {
     // estimate is exact for a linear field, so the particle reads the
     // field at its own position, to round-off (1e-9 relative allows for
     // the conditioning of the moment matrix).
-    bool inside = true;
-    for (int d = 0; d < D; ++d) {
-      const double gx = S.x[d][i] + S.ghost[d][i];
-      inside = inside && gx >= 0.0 && gx <= 0.2;
-    }
-    if (inside) {
+    if (ghostInWater(S, i)) {
       EXPECT_NEAR(S.rho[i], linear(S, i), 1e-9 * 1000.0)
           << "wall particle at " << S.x[0][i] << ", " << S.x[1][i] << ", " << S.x[D - 1][i];
       ++checked;
@@ -103,12 +109,7 @@ TEST(Mdbc, WithoutTensionTheDensityIsHeldAtRho0) {
   int held = 0, linearRead = 0;
   for (std::size_t i = 0; i < S.size(); ++i) {
     if (S.isFluid(i)) continue;
-    bool inside = true;
-    for (int d = 0; d < 2; ++d) {
-      const double gx = S.x[d][i] + S.ghost[d][i];
-      inside = inside && gx >= 0.0 && gx <= 0.2;
-    }
-    if (!inside) continue;
+    if (!ghostInWater(S, i)) continue;
     const double f = linear(S, i);
     if (f < 1000.0 - 1e-6) {
       EXPECT_EQ(S.rho[i], 1000.0) << "wall particle at " << S.x[0][i] << ", " << S.x[1][i];
