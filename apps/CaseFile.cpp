@@ -456,7 +456,7 @@ void Reader::readNumerics(const Table& top, sph::NumericsParams& n) const {
     missing(top, "numerics", "the [numerics] table with at least spacing and end_time");
   }
   checkKeys(t, {"spacing", "kernel", "h_factor", "cfl", "max_dt", "shepard_every",
-                "density_diffusion", "boundary", "mdbc_tension", "end_time"});
+                "density_diffusion", "boundary", "mdbc_tension", "mdbc_slip", "end_time"});
   n.spacing = requiredNumber(t, "spacing", kPositive, "initial particle spacing dp [m]");
   if (const auto k = choice(t, "kernel", {"cubic_spline", "wendland_c2"})) {
     n.kernel = *k == 0 ? sph::KernelType::CubicSpline : sph::KernelType::WendlandC2;
@@ -475,6 +475,10 @@ void Reader::readNumerics(const Table& top, sph::NumericsParams& n) const {
     forbid(t, "mdbc_tension",
            "applies only with boundary = \"mdbc\" (the dynamic boundary never goes below rho0)");
   n.mdbc_tension = boolean(t, "mdbc_tension").value_or(n.mdbc_tension);
+  if (n.boundary != sph::BoundaryType::Modified)
+    forbid(t, "mdbc_slip",
+           "applies only with boundary = \"mdbc\" (it uses the ghost nodes' fluid velocity)");
+  n.mdbc_slip = boolean(t, "mdbc_slip").value_or(n.mdbc_slip);
   n.end_time = requiredNumber(t, "end_time", kPositive, "simulated time [s]");
 }
 

@@ -56,8 +56,9 @@ void report(const sph::Simulation<D>& sim) {
           : fmt::format(", x {:g} between fluid and boundary", p.fluid.boundary_viscosity),
       p.fluid.viscosity);
   if (p.numerics.boundary == sph::BoundaryType::Modified)
-    fmt::print("boundary  modified dynamic (mDBC: density from each ghost node{})\n",
-               p.numerics.mdbc_tension ? "" : ", held at rho0 or above");
+    fmt::print("boundary  modified dynamic (mDBC: density from each ghost node{}{})\n",
+               p.numerics.mdbc_tension ? "" : ", held at rho0 or above",
+               p.numerics.mdbc_slip ? "; continuity sees the mirrored fluid velocity" : "");
   else
     fmt::print("boundary  dynamic (density from continuity)\n");
   if (p.numerics.density_diffusion > 0.0)

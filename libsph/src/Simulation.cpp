@@ -47,6 +47,8 @@ constexpr Real kFar = 1e15f;  // relative position of padding entries: never a n
 template <int D>
 struct alignas(64) NeighborBuffer {
   std::array<std::vector<Real>, D> x, v;
+  /// The velocity the continuity equation sees (mdbc_slip; filled only then).
+  std::array<std::vector<Real>, D> vc;
   std::vector<Real> rho, prho2, c, m, fluid;
   std::size_t n = 0;
 
@@ -56,10 +58,11 @@ struct alignas(64) NeighborBuffer {
     for (int d = 0; d < D; ++d) {
       x[d].resize(cap);
       v[d].resize(cap);
+      vc[d].resize(cap);
     }
     for (auto* f : {&rho, &prho2, &c, &m, &fluid}) f->resize(cap);
   }
-  std::size_t bytes() const { return (2 * D + 5) * rho.capacity() * sizeof(Real); }
+  std::size_t bytes() const { return (3 * D + 5) * rho.capacity() * sizeof(Real); }
 };
 
 /// Constants of the pair loops. The loops take them (and the kernel) by
@@ -89,16 +92,21 @@ template <int D>
 struct Packed {
   std::array<std::vector<double>, D> x;
   std::array<std::vector<Real>, D> v;
+  /// The velocity the continuity equation sees: v, except at the mDBC
+  /// particles with mdbc_slip (then `slip`); empty without mdbc_slip.
+  std::array<std::vector<Real>, D> vc;
   std::vector<Real> rho, prho2, c, m, fluid;
   /// fluidBefore[i]: number of fluid particles among 0..i-1 (sorted order).
   std::vector<std::uint32_t> fluidBefore;
 
+  /// `slip`: per particle, the continuity velocity (mdbc_slip), or null.
   void pack(const Particles<D>& P, const std::vector<double>& prho2In,
-            const std::vector<double>& cIn) {
+            const std::vector<double>& cIn, const std::array<std::vector<double>, D>* slip) {
     const std::size_t n = P.size(), size = n + kSimdPad;
     for (int d = 0; d < D; ++d) {
       x[d].resize(size);
       v[d].resize(size);
+      vc[d].resize(slip ? size : 0);
     }
     for (auto* f : {&rho, &prho2, &c, &m, &fluid}) f->resize(size);
     const std::int32_t fluidKind = static_cast<std::int32_t>(Kind::Fluid);
@@ -109,6 +117,7 @@ struct Packed {
       for (int d = 0; d < D; ++d) {
         x[d][i] = P.x[d][i];
         v[d][i] = Real(P.v[d][i]);
+        if (slip) vc[d][i] = Real((*slip)[d][i]);
       }
       rho[i] = Real(P.rho[i]);
       prho2[i] = thermo ? Real(prho2In[i]) : Real(0);
@@ -120,6 +129,7 @@ struct Packed {
       for (int d = 0; d < D; ++d) {
         x[d][i] = 1e30;
         v[d][i] = 0;
+        if (slip) vc[d][i] = 0;
       }
       rho[i] = 1;
       prho2[i] = c[i] = m[i] = fluid[i] = 0;
@@ -127,7 +137,8 @@ struct Packed {
     countFluidBefore(P, fluidBefore);
   }
   std::size_t bytes() const {
-    return D * x[0].capacity() * sizeof(double) + (D + 5) * rho.capacity() * sizeof(Real) +
+    return D * x[0].capacity() * sizeof(double) +
+           (D * (v[0].capacity() + vc[0].capacity()) + 5 * rho.capacity()) * sizeof(Real) +
            fluidBefore.capacity() * sizeof(std::uint32_t);
   }
   /// Whether the stencil of a cell holds any fluid particle: boundary
@@ -170,6 +181,7 @@ void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t cell
     for (int d = 0; d < D; ++d) {
       copyRelative(B.x[d].data() + n, P.x[d].data() + b, origin[d], len);
       copy(B.v[d].data() + n, P.v[d].data() + b, len);
+      if (!P.vc[d].empty()) copy(B.vc[d].data() + n, P.vc[d].data() + b, len);
     }
     copy(B.m.data() + n, P.m.data() + b, len);
     copy(B.fluid.data() + n, P.fluid.data() + b, len);
@@ -185,6 +197,7 @@ void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t cell
     for (int d = 0; d < D; ++d) {
       B.x[d][k] = kFar;
       B.v[d][k] = 0;
+      B.vc[d][k] = 0;
     }
     B.rho[k] = 1;
     B.prho2[k] = B.c[k] = B.m[k] = B.fluid[k] = 0;
@@ -267,13 +280,17 @@ inline Real diffusionTerm(const PairConsts& pc, Real rho_i, Real rho_j, Real vFr
 
 /// Momentum (5) with artificial viscosity (6)-(7), laminar viscosity
 /// (Morris et al. 1997) and continuity for one fluid particle over the
-/// buffer. Returns the max |mu_ij| for the time-step limit.
-template <int D, bool Diffuse, class K>
+/// buffer; with Slip, continuity takes the neighbours' velocities from
+/// B.vc. Returns the max |mu_ij| for the time-step limit.
+template <int D, bool Diffuse, bool Slip, class K>
 Real fluidRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B, const Target<D> ti,
                 double* acc, double& drho) {
   const Real visc_i = pc.visc2 / ti.rho;
   const BufferView<D> b(B);
   const Real* bf = B.fluid.data();
+  const Real* cvx = B.vc[0].data();
+  const Real* cvy = B.vc[1].data();
+  const Real* cvz = B.vc[D - 1].data();
   const Real bvisc1 = pc.bvisc - Real(1);
   Real ax = 0, ay = 0, az = 0, dr = 0, mm = 0;
   const std::size_t n = B.n;
@@ -283,7 +300,11 @@ Real fluidRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B, c
     // Pi_ij times 1 for a fluid neighbour (bf = 1), boundary_viscosity otherwise.
     const Real pi = t.pi * (pc.bvisc - bvisc1 * bf[j]);
     const Real s = t.mF * (t.psum + pi);
-    dr += t.mF * t.vdx;
+    if constexpr (Slip)
+      dr += t.mF * ((ti.v[0] - cvx[j]) * t.dx + (ti.v[1] - cvy[j]) * t.dy +
+                    (D == 3 ? (ti.v[2] - cvz[j]) * t.dz : Real(0)));
+    else
+      dr += t.mF * t.vdx;
     if constexpr (Diffuse)  // fluid neighbours only (bf = 1)
       dr += bf[j] * diffusionTerm<D>(pc, ti.rho, b.rho[j], t.vFr, t.dx, t.dy, t.dz);
     ax += t.lam * t.ux - s * t.dx;
@@ -340,17 +361,19 @@ void structureRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& 
 }
 
 /// Continuity, drho_i/dt = sum_j m_j (v_i - v_j) . grad W_ij; a boundary
-/// particle (FluidOnly) sums over fluid neighbours only.
+/// particle (FluidOnly) sums over fluid neighbours only. With `slip`, v_j
+/// is taken from B.vc.
 template <int D, bool FluidOnly, bool Diffuse, class K>
 double densityRate(const K kern, const PairConsts pc, const NeighborBuffer<D>& B,
-                   const Target<D> ti) {
+                   const Target<D> ti, bool slip) {
   static_assert(!(FluidOnly && Diffuse), "boundary particles take no density diffusion");
   const Real* bx = B.x[0].data();
   const Real* by = B.x[1].data();
   const Real* bz = D == 3 ? B.x[2].data() : nullptr;
-  const Real* bvx = B.v[0].data();
-  const Real* bvy = B.v[1].data();
-  const Real* bvz = D == 3 ? B.v[2].data() : nullptr;
+  const auto& bv = slip ? B.vc : B.v;
+  const Real* bvx = bv[0].data();
+  const Real* bvy = bv[1].data();
+  const Real* bvz = D == 3 ? bv[2].data() : nullptr;
   const Real* bm = B.m.data();
   const Real* bf = B.fluid.data();
   const Real* brho = B.rho.data();
@@ -415,6 +438,9 @@ struct Simulation<D>::Impl {
   std::vector<std::int32_t> scratch32;
   std::vector<std::uint32_t> order;
   std::vector<std::uint32_t> scratch32u;  // mDBC: fluid prefix counts
+  /// mdbc_slip: per particle, the velocity the continuity equation sees
+  /// (set by applyModifiedBoundary; sorted like the particles).
+  std::array<std::vector<double>, D> vslip;
 
   PairConsts consts(const CaseParams& prm, double h, double c0) const {
     return {Real(h),
@@ -616,14 +642,23 @@ double solveSmall(double (&A)[N][N], double (&b)[N], double (&u)[N]) {
 }  // namespace
 
 template <int D>
+bool Simulation<D>::slipActive() const {
+  return params_.numerics.boundary == BoundaryType::Modified && params_.numerics.mdbc_slip;
+}
+
+template <int D>
 void Simulation<D>::applyModifiedBoundary() {
   if (params_.numerics.boundary != BoundaryType::Modified) return;
   constexpr int N = D + 1;
   constexpr double kDetLimit = 1e-3;  // English et al. 2022; A is dimensionless
   const double rho0 = eos_.rho0;
   const bool tension = params_.numerics.mdbc_tension;
+  const bool slip = slipActive();
   const double supp = 2.0 * h_;
   const std::int64_t n = static_cast<std::int64_t>(pts_.size());
+  auto& vslip = impl_->vslip;
+  if (slip)
+    for (int d = 0; d < D; ++d) vslip[d].assign(pts_.v[d].begin(), pts_.v[d].end());
   // Fluid particles before index k (particles are sorted by cell): lets the
   // search skip rows of cells without fluid, most of them at dry walls.
   std::vector<std::uint32_t>& fluidBefore = impl_->scratch32u;
@@ -639,6 +674,7 @@ void Simulation<D>::applyModifiedBoundary() {
       // grad rho_g . dx, so sum_j V_j rho_j (W, grad W) = A u with the
       // moment matrix A below and grad W = F dx.
       double A[N][N] = {}, b[N] = {}, u[N] = {};
+      double vw[D] = {};  // mdbc_slip: sum_j V_j W_j v_j
       auto pair = [&](std::uint32_t j) {
         if (!pts_.isFluid(j)) return;
         double dx[D], r2 = 0.0;
@@ -661,6 +697,8 @@ void Simulation<D>::applyModifiedBoundary() {
           b[a] += m * row0[a];
           for (int c = 0; c < N; ++c) A[a][c] += V * row0[a] * rowW[c];
         }
+        if (slip)
+          for (int d = 0; d < D; ++d) vw[d] += V * w * pts_.v[d][j];
       };
       grid_.forEachCandidateRun(g, supp, [&](std::uint32_t lo, std::uint32_t hi) {
         if (fluidBefore[hi] != fluidBefore[lo])
@@ -676,6 +714,21 @@ void Simulation<D>::applyModifiedBoundary() {
         } else {
           rho = b0 / a00;
         }
+      }
+      if (slip && a00 > 0.0) {
+        // The mirror image, through the wall, of the fluid's velocity at the
+        // ghost node relative to the wall: tangential part kept, normal part
+        // reversed (n = the ghost direction). The velocity at the ghost is
+        // the Shepard (zeroth-order) estimate: the first-order one, exact
+        // for a linear field, made the 2D dam break (buchner2d) blow up.
+        double g2 = 0.0, un = 0.0, rel[D];
+        for (int d = 0; d < D; ++d) {
+          rel[d] = vw[d] / a00 - pts_.v[d][i];
+          g2 += pts_.ghost[d][i] * pts_.ghost[d][i];
+          un += rel[d] * pts_.ghost[d][i];
+        }
+        for (int d = 0; d < D; ++d)
+          vslip[d][i] = pts_.v[d][i] + rel[d] - 2.0 * un / g2 * pts_.ghost[d][i];
       }
       pts_.rho[i] = tension ? rho : std::max(rho, rho0);
     }
@@ -709,7 +762,8 @@ void Simulation<D>::computeRates() {
     fpress_[d].assign(n, 0.0);
     fvisc_[d].assign(n, 0.0);
   }
-  I.packed.pack(pts_, I.prho2, I.c);
+  const bool slip = slipActive();
+  I.packed.pack(pts_, I.prho2, I.c, slip ? &I.vslip : nullptr);
   dispatchKernel<D>(params_.numerics.kernel, h_, [&](const auto& kern) {
 #pragma omp parallel reduction(max : cmax, mumax, amax2)
     {
@@ -735,12 +789,14 @@ void Simulation<D>::computeRates() {
             continue;
           }
           if (!pts_.isFluid(i)) {
-            pts_.drho[i] = densityRate<D, true, false>(kern, pc, B, ti);
+            pts_.drho[i] = densityRate<D, true, false>(kern, pc, B, ti, false);
             continue;
           }
           double acc[D], dr;
-          const Real mu = diffuse ? fluidRates<D, true>(kern, pc, B, ti, acc, dr)
-                                  : fluidRates<D, false>(kern, pc, B, ti, acc, dr);
+          const Real mu = diffuse ? (slip ? fluidRates<D, true, true>(kern, pc, B, ti, acc, dr)
+                                          : fluidRates<D, true, false>(kern, pc, B, ti, acc, dr))
+                                  : (slip ? fluidRates<D, false, true>(kern, pc, B, ti, acc, dr)
+                                          : fluidRates<D, false, false>(kern, pc, B, ti, acc, dr));
           mumax = std::max(mumax, double(mu));
           double a2 = 0.0;
           for (int d = 0; d < D; ++d) {
@@ -768,7 +824,8 @@ void Simulation<D>::computeDensityRates() {
   Impl& I = *impl_;
   const PairConsts pc = I.consts(params_, h_, eos_.c0());
   const bool diffuse = params_.numerics.density_diffusion > 0.0;
-  I.packed.pack(pts_, I.prho2, I.c);
+  const bool slip = slipActive();
+  I.packed.pack(pts_, I.prho2, I.c, slip ? &I.vslip : nullptr);
   dispatchKernel<D>(params_.numerics.kernel, h_, [&](const auto& kern) {
 #pragma omp parallel
     {
@@ -784,11 +841,11 @@ void Simulation<D>::computeDensityRates() {
         for (std::uint32_t i = b; i < e; ++i) {
           const Target<D> ti = target(pts_, I.packed, i, origin.data());
           if (!pts_.isFluid(i))
-            pts_.drho[i] = densityRate<D, true, false>(kern, pc, B, ti);
+            pts_.drho[i] = densityRate<D, true, false>(kern, pc, B, ti, false);
           else if (diffuse)
-            pts_.drho[i] = densityRate<D, false, true>(kern, pc, B, ti);
+            pts_.drho[i] = densityRate<D, false, true>(kern, pc, B, ti, slip);
           else
-            pts_.drho[i] = densityRate<D, false, false>(kern, pc, B, ti);
+            pts_.drho[i] = densityRate<D, false, false>(kern, pc, B, ti, slip);
         }
       });
     }
@@ -800,7 +857,7 @@ void Simulation<D>::applyShepardFilter() {
   Impl& I = *impl_;
   I.scratch.assign(pts_.rho.begin(), pts_.rho.end());
   const PairConsts pc = I.consts(params_, h_, eos_.c0());
-  I.packed.pack(pts_, I.prho2, I.c);
+  I.packed.pack(pts_, I.prho2, I.c, nullptr);
   dispatchKernel<D>(params_.numerics.kernel, h_, [&](const auto& kern) {
 #pragma omp parallel
     {

@@ -39,6 +39,7 @@ max_dt = 1e-4
 shepard_every = 20
 boundary = "mdbc"
 mdbc_tension = false
+mdbc_slip = true
 end_time = 1.5
 
 [physics]
@@ -184,6 +185,7 @@ TEST(CaseFile, Full2DFile) {
   EXPECT_EQ(p.numerics.shepard_every, 20);
   EXPECT_EQ(p.numerics.boundary, sph::BoundaryType::Modified);
   EXPECT_FALSE(p.numerics.mdbc_tension);
+  EXPECT_TRUE(p.numerics.mdbc_slip);
   EXPECT_DOUBLE_EQ(p.numerics.end_time, 1.5);
 
   EXPECT_DOUBLE_EQ(p.gravity[0], 0.5);
@@ -324,6 +326,7 @@ TEST(CaseFile, DefaultsComeFromParams) {
   EXPECT_EQ(p.numerics.boundary, sph::BoundaryType::Dynamic);
   EXPECT_EQ(nd.boundary, sph::BoundaryType::Dynamic);  // the paper's boundary unless asked
   EXPECT_TRUE(nd.mdbc_tension);                        // mDBC as English et al. unless asked
+  EXPECT_FALSE(nd.mdbc_slip);
   EXPECT_EQ(p.gravity, d.gravity);
   EXPECT_EQ(p.output.frame_interval, 0.0);
   EXPECT_EQ(p.output.probe_interval, 0.0);
@@ -365,7 +368,7 @@ TEST(CaseFile, UnknownNestedKey) {
                   at(text, "spacng") +
                       "1: error: unknown key 'numerics.spacng' in [numerics] (known: spacing, "
                       "kernel, h_factor, cfl, max_dt, shepard_every, density_diffusion, "
-                      "boundary, mdbc_tension, end_time)");
+                      "boundary, mdbc_tension, mdbc_slip, end_time)");
   // A misspelt required key is reported as unknown, not as missing.
   const std::string typo = replaced(kMinimal2D, "spacing", "spacng");
   EXPECT_CONTAINS(errorOf(typo), "unknown key 'numerics.spacng' in [numerics]");
@@ -492,6 +495,14 @@ TEST(CaseFile, OutOfRange) {
   const std::string tenType = replaced(kMinimal2D, "end_time = 1.0",
                                        "end_time = 1.0\nboundary = \"mdbc\"\nmdbc_tension = 0");
   EXPECT_CONTAINS(errorOf(tenType), "key 'numerics.mdbc_tension': expected a boolean");
+  const std::string slip =
+      replaced(kMinimal2D, "end_time = 1.0", "end_time = 1.0\nmdbc_slip = true");
+  EXPECT_CONTAINS(errorOf(slip), at(slip, "mdbc_slip") +
+                                     "1: error: key 'numerics.mdbc_slip': applies only with "
+                                     "boundary = \"mdbc\"");
+  const std::string slipType = replaced(kMinimal2D, "end_time = 1.0",
+                                        "end_time = 1.0\nboundary = \"mdbc\"\nmdbc_slip = \"yes\"");
+  EXPECT_CONTAINS(errorOf(slipType), "key 'numerics.mdbc_slip': expected a boolean");
   const std::string probe = appended(kMinimal2D, "[[probe]]\nname = \"a\"\ntype = \"speed\"\n");
   EXPECT_CONTAINS(errorOf(probe), at(probe, "type = \"speed") +
                                       "8: error: key 'probe[0].type': must be one of \"pressure\", "

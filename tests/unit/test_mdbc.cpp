@@ -158,6 +158,79 @@ TEST(Mdbc, GhostThroughTheNearestFaceOfABox) {
   EXPECT_DOUBLE_EQ(h[1], 0.0);
 }
 
+/// The continuity rates of a lone water particle 0.3 dp off the bed's
+/// lattice in x, dp/2 above the bed of tankCase(D) (far from its side
+/// walls), moving with velocity `vel`: {after the first rate evaluation
+/// (the momentum-and-continuity loop), after computeDensityRates (the
+/// continuity-only loop)}.
+template <int D>
+std::array<double, 2> loneParticleRates(const std::array<double, D>& vel, bool slip) {
+  sph::CaseParams p = tankCase(D, 0.01);
+  p.numerics.mdbc_slip = slip;
+  sph::FluidBlock fb;  // one particle, at (0.105, 0.105, 0.005)
+  for (int d = 0; d < D; ++d) {
+    fb.box.min[d] = 0.1;
+    fb.box.max[d] = 0.11;
+  }
+  fb.box.min[D - 1] = 0.0;
+  fb.box.max[D - 1] = 0.01;
+  fb.hydrostatic = false;
+  p.fluid_blocks = {fb};
+  sph::Particles<D> P = sph::buildParticles<D>(p, sph::makeEos(p.fluid));
+  std::size_t lone = P.size(), count = 0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.isFluid(i)) {
+      lone = i;
+      ++count;
+    }
+  EXPECT_EQ(count, 1u);
+  P.x[0][lone] += 0.003;  // off the lattice: the bed around it is not symmetric
+  for (int d = 0; d < D; ++d) P.v[d][lone] = vel[d];
+  sph::Simulation<D> sim(p, P);
+  auto rate = [&] {
+    const auto& S = sim.particles();
+    for (std::size_t i = 0; i < S.size(); ++i)
+      if (S.isFluid(i)) return S.drho[i];
+    return 0.0;
+  };
+  const double first = rate();
+  sim.computeDensityRates();
+  return {first, rate()};
+}
+
+// mdbc_slip: each bed particle shows the continuity equation the mirror
+// image of the (lone) particle's velocity, tangential part kept and normal
+// part reversed. So (i) sliding along the bed gives no rate at all, where
+// the wall at rest gives one (the bed is not symmetric about the
+// particle: this is the expansion fluid reads where a wall ends), and
+// (ii) moving towards the bed compresses the particle exactly twice as
+// fast as a wall at rest does (the mirror image approaches too), whatever
+// it slides meanwhile.
+template <int D>
+void slipMirrorsTheGhostVelocity() {
+  std::array<double, D> along{}, down{}, both{};
+  along[0] = 1.5;
+  down[D - 1] = -0.5;
+  both = down;
+  both[0] = 1.5;
+  const auto a0 = loneParticleRates<D>(along, false), a1 = loneParticleRates<D>(along, true);
+  const auto d0 = loneParticleRates<D>(down, false), b1 = loneParticleRates<D>(both, true);
+  for (int k = 0; k < 2; ++k) {
+    // Scale: the approach rate against the wall at rest (~rho0 |v| / dp).
+    const double scale = std::abs(d0[k]);
+    EXPECT_GT(scale, 1e3);
+    EXPECT_GT(std::abs(a0[k]), 1e-3 * scale);  // the wall at rest: a rate from sliding
+    // The pair loops run in single precision: 1e-5 of the scale is
+    // ~100 float roundings of the terms summed.
+    EXPECT_LT(std::abs(a1[k]), 1e-5 * scale);
+    EXPECT_NEAR(b1[k], 2.0 * d0[k], 1e-5 * scale);
+    EXPECT_GT(d0[k], 0.0);  // approach compresses
+  }
+}
+
+TEST(Mdbc, SlipMirrorsTheGhostVelocity2D) { slipMirrorsTheGhostVelocity<2>(); }
+TEST(Mdbc, SlipMirrorsTheGhostVelocity3D) { slipMirrorsTheGhostVelocity<3>(); }
+
 // With the dynamic boundary (the default) the walls keep the density they
 // were given: the mDBC pass is off.
 TEST(Mdbc, OffByDefault) {

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fsi/Coupler.hpp>
+#include <functional>
 
 #include "support/CaseRun.hpp"
 
@@ -67,12 +68,15 @@ Metrics metrics(const Series& s) {
   return m;
 }
 
-/// The shipped case at dp = 2 cm, run to `end` with `boundary`: 5 ms
-/// averages of the streamwise load, as in loads/column.csv.
-Series runCoarse(sph::BoundaryType boundary, double end) {
+/// The shipped case at dp = 2 cm with `boundary`, `adjust` applied to its
+/// parameters, run to `end`: 5 ms averages of the streamwise load, as in
+/// loads/column.csv.
+Series runCoarse(sph::BoundaryType boundary, double end,
+                 const std::function<void(sph::CaseParams&)>& adjust = {}) {
   auto c = sphfsi::app::loadFullCase(sphtest::sourcePath("data/cases/yeh_petroff3d.toml"));
   c.fluid.numerics.spacing = 0.02;  // CI resolution
   c.fluid.numerics.boundary = boundary;
+  if (adjust) adjust(c.fluid);
   c.fluid.output.probe_interval = 0.005;
   sph::validate(c.fluid);
   EXPECT_EQ(c.bodies.at(0).name, "column");
@@ -144,6 +148,38 @@ TEST(YehPetroff, ImpactPeakWithMdbcAtCoarseResolution) {
               100 * (peak / epeak - 1));
   EXPECT_LT(peak, 1.25 * epeak);
   EXPECT_GT(peak, epeak);
+}
+
+// mDBC with the mirrored ghost velocity in the continuity equation
+// (mdbc_slip) and the linear artificial viscosity at q2 = 0.1 (README,
+// Validation): the plateau that plain mDBC leaves 31 % low at this
+// resolution (11.4 N with q2 = 0.1 alone) comes to -5 %, and the peak to
+// +12 %. Held to the bounds for the full run, 15 % and 20 %; the
+// first 0.95 s hold the impact and the plateau.
+TEST(YehPetroff, PlateauWithMdbcSlipAtCoarseResolution) {
+  const Series sim = runCoarse(sph::BoundaryType::Modified, 0.95, [](sph::CaseParams& p) {
+    p.numerics.mdbc_slip = true;
+    p.fluid.q2 = 0.1;
+  });
+  const Series es = smooth(experiment(), 0.04);
+  Series ss = smooth(sim, 0.04);
+  const double shift = firstAbove(es, 5.0) - firstAbove(ss, 5.0);
+  for (double& t : ss.t) t += shift;
+  double peak = -INFINITY, plateau = 0, n = 0;
+  for (std::size_t k = 0; k < ss.t.size(); ++k) {
+    peak = std::max(peak, ss.f[k]);
+    if (ss.t[k] >= 0.55 && ss.t[k] <= 0.9) plateau += ss.f[k], n += 1;
+  }
+  plateau /= n;
+  const Metrics e = metrics(es);
+  std::printf(
+      "Yeh-Petroff (dp = 2 cm, mDBC, mdbc_slip, q2 = 0.1): shift %+.3f s; peak %.1f N (exp. "
+      "%.1f, %+.0f %%); plateau %.1f N (exp. %.1f, %+.0f %%)\n",
+      shift, peak, e.peak, 100 * (peak / e.peak - 1), plateau, e.plateau,
+      100 * (plateau / e.plateau - 1));
+  EXPECT_LT(std::abs(shift), 0.3);  // the bore arrives on time
+  EXPECT_NEAR(plateau, e.plateau, 0.15 * e.plateau);
+  EXPECT_NEAR(peak, e.peak, 0.20 * e.peak);
 }
 
 }  // namespace

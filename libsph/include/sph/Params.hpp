@@ -56,6 +56,15 @@ struct NumericsParams {
   /// (tension: the wall pulls on the fluid). false holds it at rho0 or
   /// above, as the dynamic boundary always does.
   bool mdbc_tension = true;
+  /// mDBC only: the velocity a boundary particle shows the fluid's
+  /// continuity equation. false: its own. true: its own plus the mirror
+  /// image through the wall of the fluid's velocity relative to it at its
+  /// ghost node (Shepard estimate; tangential part kept, normal part
+  /// reversed), so that the fluid near a wall sees the velocity field
+  /// continued through it, as at a free-slip wall: sliding past a wall's
+  /// end no longer reads as expansion. The momentum equation (pressure and
+  /// viscosity) always sees the particle's own velocity.
+  bool mdbc_slip = false;
   double end_time = 0.0;  ///< simulated time [s]
 };
 

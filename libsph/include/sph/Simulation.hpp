@@ -88,6 +88,9 @@ class Simulation {
   /// where the moment matrix is near singular (determinant < 1e-3), rho0
   /// where no fluid is within 2h of the ghost node.
   void applyModifiedBoundary();
+  /// Whether the continuity equation sees the mDBC slip velocities
+  /// (numerics.mdbc_slip with the modified boundary).
+  bool slipActive() const;
 
   /// Fluid forces on the structure particles (kind Structure) from the last
   /// rate evaluation, indexed like particles() and zero for the others
