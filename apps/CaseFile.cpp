@@ -478,7 +478,11 @@ void Reader::readNumerics(const Table& top, sph::NumericsParams& n) const {
   if (n.boundary != sph::BoundaryType::Modified)
     forbid(t, "mdbc_slip",
            "applies only with boundary = \"mdbc\" (it uses the ghost nodes' fluid velocity)");
-  n.mdbc_slip = boolean(t, "mdbc_slip").value_or(n.mdbc_slip);
+  if (const auto s = choice(t, "mdbc_slip", {"none", "mirror", "mirror_on_approach"})) {
+    n.mdbc_slip = *s == 0   ? sph::SlipMode::None
+                  : *s == 1 ? sph::SlipMode::Mirror
+                            : sph::SlipMode::MirrorOnApproach;
+  }
   n.end_time = requiredNumber(t, "end_time", kPositive, "simulated time [s]");
 }
 

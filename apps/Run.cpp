@@ -56,9 +56,13 @@ void report(const sph::Simulation<D>& sim) {
           : fmt::format(", x {:g} between fluid and boundary", p.fluid.boundary_viscosity),
       p.fluid.viscosity);
   if (p.numerics.boundary == sph::BoundaryType::Modified)
-    fmt::print("boundary  modified dynamic (mDBC: density from each ghost node{}{})\n",
-               p.numerics.mdbc_tension ? "" : ", held at rho0 or above",
-               p.numerics.mdbc_slip ? "; continuity sees the mirrored fluid velocity" : "");
+    fmt::print(
+        "boundary  modified dynamic (mDBC: density from each ghost node{}{})\n",
+        p.numerics.mdbc_tension ? "" : ", held at rho0 or above",
+        p.numerics.mdbc_slip == sph::SlipMode::None ? ""
+        : p.numerics.mdbc_slip == sph::SlipMode::Mirror
+            ? "; continuity sees the mirrored fluid velocity"
+            : "; continuity sees the mirrored fluid velocity, its normal part while approaching");
   else
     fmt::print("boundary  dynamic (density from continuity)\n");
   if (p.numerics.density_diffusion > 0.0)

@@ -643,7 +643,8 @@ double solveSmall(double (&A)[N][N], double (&b)[N], double (&u)[N]) {
 
 template <int D>
 bool Simulation<D>::slipActive() const {
-  return params_.numerics.boundary == BoundaryType::Modified && params_.numerics.mdbc_slip;
+  return params_.numerics.boundary == BoundaryType::Modified &&
+         params_.numerics.mdbc_slip != SlipMode::None;
 }
 
 template <int D>
@@ -654,6 +655,7 @@ void Simulation<D>::applyModifiedBoundary() {
   const double rho0 = eos_.rho0;
   const bool tension = params_.numerics.mdbc_tension;
   const bool slip = slipActive();
+  const bool onApproach = params_.numerics.mdbc_slip == SlipMode::MirrorOnApproach;
   const double supp = 2.0 * h_;
   const std::int64_t n = static_cast<std::int64_t>(pts_.size());
   auto& vslip = impl_->vslip;
@@ -721,14 +723,17 @@ void Simulation<D>::applyModifiedBoundary() {
         // reversed (n = the ghost direction). The velocity at the ghost is
         // the Shepard (zeroth-order) estimate: the first-order one, exact
         // for a linear field, made the 2D dam break (buchner2d) blow up.
+        // MirrorOnApproach drops the normal part where the fluid recedes
+        // (un > 0: along the ghost direction, away from the wall).
         double g2 = 0.0, un = 0.0, rel[D];
         for (int d = 0; d < D; ++d) {
           rel[d] = vw[d] / a00 - pts_.v[d][i];
           g2 += pts_.ghost[d][i] * pts_.ghost[d][i];
           un += rel[d] * pts_.ghost[d][i];
         }
+        const double reverse = onApproach && un > 0.0 ? 1.0 : 2.0;
         for (int d = 0; d < D; ++d)
-          vslip[d][i] = pts_.v[d][i] + rel[d] - 2.0 * un / g2 * pts_.ghost[d][i];
+          vslip[d][i] = pts_.v[d][i] + rel[d] - reverse * un / g2 * pts_.ghost[d][i];
       }
       pts_.rho[i] = tension ? rho : std::max(rho, rho0);
     }

@@ -39,7 +39,7 @@ max_dt = 1e-4
 shepard_every = 20
 boundary = "mdbc"
 mdbc_tension = false
-mdbc_slip = true
+mdbc_slip = "mirror_on_approach"
 end_time = 1.5
 
 [physics]
@@ -185,7 +185,7 @@ TEST(CaseFile, Full2DFile) {
   EXPECT_EQ(p.numerics.shepard_every, 20);
   EXPECT_EQ(p.numerics.boundary, sph::BoundaryType::Modified);
   EXPECT_FALSE(p.numerics.mdbc_tension);
-  EXPECT_TRUE(p.numerics.mdbc_slip);
+  EXPECT_EQ(p.numerics.mdbc_slip, sph::SlipMode::MirrorOnApproach);
   EXPECT_DOUBLE_EQ(p.numerics.end_time, 1.5);
 
   EXPECT_DOUBLE_EQ(p.gravity[0], 0.5);
@@ -326,7 +326,7 @@ TEST(CaseFile, DefaultsComeFromParams) {
   EXPECT_EQ(p.numerics.boundary, sph::BoundaryType::Dynamic);
   EXPECT_EQ(nd.boundary, sph::BoundaryType::Dynamic);  // the paper's boundary unless asked
   EXPECT_TRUE(nd.mdbc_tension);                        // mDBC as English et al. unless asked
-  EXPECT_FALSE(nd.mdbc_slip);
+  EXPECT_EQ(nd.mdbc_slip, sph::SlipMode::None);
   EXPECT_EQ(p.gravity, d.gravity);
   EXPECT_EQ(p.output.frame_interval, 0.0);
   EXPECT_EQ(p.output.probe_interval, 0.0);
@@ -496,13 +496,19 @@ TEST(CaseFile, OutOfRange) {
                                        "end_time = 1.0\nboundary = \"mdbc\"\nmdbc_tension = 0");
   EXPECT_CONTAINS(errorOf(tenType), "key 'numerics.mdbc_tension': expected a boolean");
   const std::string slip =
-      replaced(kMinimal2D, "end_time = 1.0", "end_time = 1.0\nmdbc_slip = true");
+      replaced(kMinimal2D, "end_time = 1.0", "end_time = 1.0\nmdbc_slip = \"mirror\"");
   EXPECT_CONTAINS(errorOf(slip), at(slip, "mdbc_slip") +
                                      "1: error: key 'numerics.mdbc_slip': applies only with "
                                      "boundary = \"mdbc\"");
   const std::string slipType = replaced(kMinimal2D, "end_time = 1.0",
-                                        "end_time = 1.0\nboundary = \"mdbc\"\nmdbc_slip = \"yes\"");
-  EXPECT_CONTAINS(errorOf(slipType), "key 'numerics.mdbc_slip': expected a boolean");
+                                        "end_time = 1.0\nboundary = \"mdbc\"\nmdbc_slip = true");
+  EXPECT_CONTAINS(errorOf(slipType), "key 'numerics.mdbc_slip': expected a string");
+  const std::string slipName = replaced(
+      kMinimal2D, "end_time = 1.0", "end_time = 1.0\nboundary = \"mdbc\"\nmdbc_slip = \"free\"");
+  EXPECT_CONTAINS(errorOf(slipName),
+                  at(slipName, "mdbc_slip") +
+                      "13: error: key 'numerics.mdbc_slip': must be one of "
+                      "\"none\", \"mirror\", \"mirror_on_approach\", got \"free\"");
   const std::string probe = appended(kMinimal2D, "[[probe]]\nname = \"a\"\ntype = \"speed\"\n");
   EXPECT_CONTAINS(errorOf(probe), at(probe, "type = \"speed") +
                                       "8: error: key 'probe[0].type': must be one of \"pressure\", "

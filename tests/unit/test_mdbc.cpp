@@ -164,7 +164,7 @@ TEST(Mdbc, GhostThroughTheNearestFaceOfABox) {
 /// (the momentum-and-continuity loop), after computeDensityRates (the
 /// continuity-only loop)}.
 template <int D>
-std::array<double, 2> loneParticleRates(const std::array<double, D>& vel, bool slip) {
+std::array<double, 2> loneParticleRates(const std::array<double, D>& vel, sph::SlipMode slip) {
   sph::CaseParams p = tankCase(D, 0.01);
   p.numerics.mdbc_slip = slip;
   sph::FluidBlock fb;  // one particle, at (0.105, 0.105, 0.005)
@@ -198,33 +198,47 @@ std::array<double, 2> loneParticleRates(const std::array<double, D>& vel, bool s
   return {first, rate()};
 }
 
-// mdbc_slip: each bed particle shows the continuity equation the mirror
-// image of the (lone) particle's velocity, tangential part kept and normal
-// part reversed. So (i) sliding along the bed gives no rate at all, where
-// the wall at rest gives one (the bed is not symmetric about the
-// particle: this is the expansion fluid reads where a wall ends), and
+// mdbc_slip = "mirror": each bed particle shows the continuity equation
+// the mirror image of the (lone) particle's velocity, tangential part kept
+// and normal part reversed. So (i) sliding along the bed gives no rate at
+// all, where the wall at rest gives one (the bed is not symmetric about
+// the particle: this is the expansion fluid reads where a wall ends), and
 // (ii) moving towards the bed compresses the particle exactly twice as
 // fast as a wall at rest does (the mirror image approaches too), whatever
-// it slides meanwhile.
+// it slides meanwhile; (iii) moving away expands it twice as fast.
+// "mirror_on_approach" does (i) and (ii) alike, and (iii) moving away
+// (sliding meanwhile) it expands as from a wall at rest.
 template <int D>
 void slipMirrorsTheGhostVelocity() {
-  std::array<double, D> along{}, down{}, both{};
+  using sph::SlipMode;
+  std::array<double, D> along{}, down{}, both{}, up{}, upAlong{};
   along[0] = 1.5;
   down[D - 1] = -0.5;
   both = down;
   both[0] = 1.5;
-  const auto a0 = loneParticleRates<D>(along, false), a1 = loneParticleRates<D>(along, true);
-  const auto d0 = loneParticleRates<D>(down, false), b1 = loneParticleRates<D>(both, true);
-  for (int k = 0; k < 2; ++k) {
-    // Scale: the approach rate against the wall at rest (~rho0 |v| / dp).
-    const double scale = std::abs(d0[k]);
-    EXPECT_GT(scale, 1e3);
-    EXPECT_GT(std::abs(a0[k]), 1e-3 * scale);  // the wall at rest: a rate from sliding
-    // The pair loops run in single precision: 1e-5 of the scale is
-    // ~100 float roundings of the terms summed.
-    EXPECT_LT(std::abs(a1[k]), 1e-5 * scale);
-    EXPECT_NEAR(b1[k], 2.0 * d0[k], 1e-5 * scale);
-    EXPECT_GT(d0[k], 0.0);  // approach compresses
+  up[D - 1] = 0.5;
+  upAlong = up;
+  upAlong[0] = 1.5;
+  const auto a0 = loneParticleRates<D>(along, SlipMode::None);
+  const auto d0 = loneParticleRates<D>(down, SlipMode::None);
+  const auto u0 = loneParticleRates<D>(up, SlipMode::None);
+  for (SlipMode mode : {SlipMode::Mirror, SlipMode::MirrorOnApproach}) {
+    const auto a1 = loneParticleRates<D>(along, mode), b1 = loneParticleRates<D>(both, mode);
+    const auto u1 = loneParticleRates<D>(upAlong, mode);
+    const double away = mode == SlipMode::Mirror ? 2.0 : 1.0;
+    for (int k = 0; k < 2; ++k) {
+      // Scale: the approach rate against the wall at rest (~rho0 |v| / dp).
+      const double scale = std::abs(d0[k]);
+      EXPECT_GT(scale, 1e3);
+      EXPECT_GT(std::abs(a0[k]), 1e-3 * scale);  // the wall at rest: a rate from sliding
+      // The pair loops run in single precision: 1e-5 of the scale is
+      // ~100 float roundings of the terms summed.
+      EXPECT_LT(std::abs(a1[k]), 1e-5 * scale);
+      EXPECT_NEAR(b1[k], 2.0 * d0[k], 1e-5 * scale);
+      EXPECT_NEAR(u1[k], away * u0[k], 1e-5 * scale);
+      EXPECT_GT(d0[k], 0.0);  // approach compresses
+      EXPECT_LT(u0[k], 0.0);  // receding expands
+    }
   }
 }
 

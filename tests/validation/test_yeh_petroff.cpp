@@ -151,14 +151,14 @@ TEST(YehPetroff, ImpactPeakWithMdbcAtCoarseResolution) {
 }
 
 // mDBC with the mirrored ghost velocity in the continuity equation
-// (mdbc_slip) and the linear artificial viscosity at q2 = 0.1 (README,
+// (mdbc_slip = "mirror") and the linear artificial viscosity at q2 = 0.1 (README,
 // Validation): the plateau that plain mDBC leaves 31 % low at this
 // resolution (11.4 N with q2 = 0.1 alone) comes to -5 %, and the peak to
 // +12 %. Held to the bounds for the full run, 15 % and 20 %; the
 // first 0.95 s hold the impact and the plateau.
 TEST(YehPetroff, PlateauWithMdbcSlipAtCoarseResolution) {
   const Series sim = runCoarse(sph::BoundaryType::Modified, 0.95, [](sph::CaseParams& p) {
-    p.numerics.mdbc_slip = true;
+    p.numerics.mdbc_slip = sph::SlipMode::Mirror;
     p.fluid.q2 = 0.1;
   });
   const Series es = smooth(experiment(), 0.04);
@@ -173,7 +173,8 @@ TEST(YehPetroff, PlateauWithMdbcSlipAtCoarseResolution) {
   plateau /= n;
   const Metrics e = metrics(es);
   std::printf(
-      "Yeh-Petroff (dp = 2 cm, mDBC, mdbc_slip, q2 = 0.1): shift %+.3f s; peak %.1f N (exp. "
+      "Yeh-Petroff (dp = 2 cm, mDBC, mdbc_slip = mirror, q2 = 0.1): shift %+.3f s; peak %.1f N "
+      "(exp. "
       "%.1f, %+.0f %%); plateau %.1f N (exp. %.1f, %+.0f %%)\n",
       shift, peak, e.peak, 100 * (peak / e.peak - 1), plateau, e.plateau,
       100 * (plateau / e.plateau - 1));

@@ -36,6 +36,9 @@ struct FluidParams {
 
 /// Boundary particle treatment (NumericsParams::boundary).
 enum class BoundaryType { Dynamic, Modified };
+/// mDBC: the velocity a boundary particle shows the fluid's continuity
+/// equation (NumericsParams::mdbc_slip).
+enum class SlipMode { None, Mirror, MirrorOnApproach };
 
 struct NumericsParams {
   double spacing = 0.0;  ///< initial particle spacing dp [m]
@@ -57,14 +60,17 @@ struct NumericsParams {
   /// above, as the dynamic boundary always does.
   bool mdbc_tension = true;
   /// mDBC only: the velocity a boundary particle shows the fluid's
-  /// continuity equation. false: its own. true: its own plus the mirror
+  /// continuity equation. None: its own. Mirror: its own plus the mirror
   /// image through the wall of the fluid's velocity relative to it at its
   /// ghost node (Shepard estimate; tangential part kept, normal part
   /// reversed), so that the fluid near a wall sees the velocity field
   /// continued through it, as at a free-slip wall: sliding past a wall's
-  /// end no longer reads as expansion. The momentum equation (pressure and
-  /// viscosity) always sees the particle's own velocity.
-  bool mdbc_slip = false;
+  /// end no longer reads as expansion. MirrorOnApproach: the same, but the
+  /// normal part is reversed only while the fluid there approaches the
+  /// wall, and dropped while it recedes (no doubled expansion). The
+  /// momentum equation (pressure and viscosity) always sees the particle's
+  /// own velocity.
+  SlipMode mdbc_slip = SlipMode::None;
   double end_time = 0.0;  ///< simulated time [s]
 };
 
