@@ -165,13 +165,8 @@ TEST(YehPetroff, PlateauWithMdbcSlipAtCoarseResolution) {
   Series ss = smooth(sim, 0.04);
   const double shift = firstAbove(es, 5.0) - firstAbove(ss, 5.0);
   for (double& t : ss.t) t += shift;
-  double peak = -INFINITY, plateau = 0, n = 0;
-  for (std::size_t k = 0; k < ss.t.size(); ++k) {
-    peak = std::max(peak, ss.f[k]);
-    if (ss.t[k] >= 0.55 && ss.t[k] <= 0.9) plateau += ss.f[k], n += 1;
-  }
-  plateau /= n;
-  const Metrics e = metrics(es);
+  const Metrics m = metrics(ss), e = metrics(es);  // the run ends before the minimum's window
+  const double peak = m.peak, plateau = m.plateau;
   std::printf(
       "Yeh-Petroff (dp = 2 cm, mDBC, mdbc_slip = mirror, q2 = 0.1): shift %+.3f s; peak %.1f N "
       "(exp. "
