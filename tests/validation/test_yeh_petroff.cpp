@@ -173,7 +173,7 @@ TEST(YehPetroff, DynamicBoundaryAtCoarseResolution) {
 
 // Plain mDBC (mdbc_slip = "none", q2 = 0.02): the dynamic boundary's
 // cushion in front of the face is gone and the smoothed peak drops from
-// 58.4 N to 36.2 N at this resolution (+20 % on the experiment's 30.1 N;
+// 58.4 N to 35.0 N at this resolution (+16 % on the experiment's 30.1 N;
 // +2 % at dp = 1.5 cm). The first 0.6 s hold the impact. Held to 25 % above
 // (the coarse bed layer is 2 cm, twice the experiment's) and to no less
 // than the experiment's (the impact is met).
