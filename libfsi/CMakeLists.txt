@@ -3,6 +3,8 @@
 add_library(fsi
   src/petsc/Petsc.cpp
   src/RigidBody.cpp
+  src/RigidStructure.cpp
+  src/BodyParticles.cpp
   src/Coupler.cpp
   src/io/LoadsH5.cpp)
 add_library(fsi::fsi ALIAS fsi)

@@ -8,6 +8,9 @@ add_library(sph
   src/Geometry.cpp
   src/NeighborGrid.cpp
   src/Simulation.cpp
+  src/BoundaryModel.cpp
+  src/Ordering.cpp
+  src/TimeStep.cpp
   src/Probes.cpp
   src/io/FrameWriter.cpp
   src/io/CsvWriter.cpp)

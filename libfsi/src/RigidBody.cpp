@@ -1,5 +1,7 @@
+#include <algorithm>
 #include <cmath>
 #include <fsi/RigidBody.hpp>
+#include <limits>
 #include <numbers>
 
 #include "petsc/Petsc.hpp"
@@ -303,5 +305,50 @@ Vec3 RigidBody::angularMomentum() const {
 }
 
 const RigidBodyParams& RigidBody::params() const { return impl_->p; }
+
+namespace {
+constexpr std::size_t kSaved = 1 + kSize + 6;
+}  // namespace
+
+std::vector<double> RigidBody::saveState() const {
+  const Impl& I = *impl_;
+  std::vector<double> s;
+  s.reserve(kSaved);
+  s.push_back(I.t);
+  s.insert(s.end(), I.state.begin(), I.state.end());
+  s.insert(s.end(), I.force.begin(), I.force.end());
+  s.insert(s.end(), I.moment.begin(), I.moment.end());
+  return s;
+}
+
+void RigidBody::restoreState(const std::vector<double>& s) {
+  Impl& I = *impl_;
+  if (s.size() != kSaved)
+    throw Error("rigid body '" + I.p.name + "': a saved state has " + std::to_string(kSaved) +
+                " numbers, got " + std::to_string(s.size()));
+  auto at = s.begin();
+  I.t = *at++;
+  for (double& x : I.state) x = *at++;
+  for (double& x : I.force) x = *at++;
+  for (double& x : I.moment) x = *at++;
+  I.push();
+}
+
+double RigidBody::stableDt() const {
+  const Impl& I = *impl_;
+  double lambda = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    const Dof& d = I.p.dofs[static_cast<std::size_t>(k)];
+    if (d.mode != Dof::Mode::Spring || !(d.stiffness > 0.0 || d.damping > 0.0)) continue;
+    // Inertia of the DOF: the mass, or the moment of inertia about that axis.
+    const double m = k < 3 ? I.p.mass : I.p.inertia[static_cast<std::size_t>(4 * (k - 3))];
+    const double w2 = d.stiffness / m, c = 0.5 * d.damping / m;
+    // Roots of s^2 + 2 c s + w2: |s| = sqrt(w2) when underdamped, else the larger real root.
+    const double mag = c * c <= w2 ? std::sqrt(w2) : c + std::sqrt(c * c - w2);
+    lambda = std::max(lambda, mag);
+  }
+  if (lambda == 0.0) return std::numeric_limits<double>::infinity();
+  return I.p.substeps * 2.5 / lambda;
+}
 
 }  // namespace fsi

@@ -1,17 +1,21 @@
 #pragma once
 /// \file Coupler.hpp
-/// Two-way coupling of the SPH fluid (libsph) with rigid bodies (PETSc TS).
+/// Two-way coupling of the SPH fluid (libsph) with structures (Structure.hpp:
+/// rigid bodies on PETSc TS now).
 ///
-/// Each body's volume near its surface carries boundary particles (kind
-/// Structure) on the fluid's lattice. Every fluid step: the fluid's pair
-/// forces on those particles are summed into the force and moment on the
-/// body (pressure and viscous parts separately); in the next step's drift
-/// the body advances under that load (explicit staggered coupling; the body
-/// may sub-cycle) and its motion moves its particles rigidly.
+/// Each structure's interface points are boundary particles of the fluid
+/// (kind Structure). The coupled algorithm is Coupler::step(), explicit and
+/// staggered: the fluid drifts, the structures advance under the fluid
+/// loads of the last evaluation, their points' new positions and velocities
+/// go to the fluid, the fluid evaluates and kicks, and its forces on the
+/// points are the structures' loads for the next step.
 ///
 /// Usage: Coupler<2> c(fluidCase, bodies); while (c.time() < tEnd) c.step();
 #include <array>
+#include <fsi/BodyParticles.hpp>
 #include <fsi/RigidBody.hpp>
+#include <fsi/RigidStructure.hpp>
+#include <fsi/Structure.hpp>
 #include <memory>
 #include <optional>
 #include <sph/Params.hpp>
@@ -20,27 +24,6 @@
 #include <vector>
 
 namespace fsi {
-
-struct BodySpec {
-  enum class Shape {
-    Box,      ///< `box` (edges along the axes)
-    Cylinder  ///< `centre`, `radius`, `length` along axis `axis` (2D: a disc)
-  };
-  std::string name = "body";
-  Shape shape = Shape::Box;
-  sph::Box box;
-  Vec3 centre{};
-  double radius = 0.0;
-  double length = 0.0;
-  int axis = 2;
-  double density = 0.0;         ///< [kg/m^3]: mass and inertia from the shape (2D: per metre)
-  std::optional<double> mass;   ///< or given [kg; kg/m in 2D]
-  std::optional<Mat3> inertia;  ///< or given, about the centre of mass [kg m^2]
-  int layers = 3;               ///< particle layers under the surface
-  std::array<Dof, 6> dofs{};    ///< 2D: z and the rotations about x, y are fixed
-  int substeps = 1;             ///< structure steps per fluid step
-  std::string options_prefix = "structure_";
-};
 
 /// Force and moment on a body, world frame, moment about its centre of mass.
 struct BodyLoads {
@@ -85,45 +68,51 @@ class LoadsAverage {
   double span_ = 0.0;
 };
 
-/// Sums per-particle forces into force and moment about `ref`: the
-/// conservative map of a rigid body (totals preserved exactly; the particle
-/// positions enter only through the moment arms).
-void accumulateLoads(const std::vector<Vec3>& points, const std::vector<Vec3>& forces,
-                     const Vec3& ref, Vec3& force, Vec3& moment);
-
 template <int D>
 class Coupler {
  public:
+  /// The case's fluid with the given bodies as rigid structures.
   Coupler(const sph::CaseParams& fluid, std::vector<BodySpec> bodies);
   ~Coupler();
   Coupler(const Coupler&) = delete;
   Coupler& operator=(const Coupler&) = delete;
 
-  /// One fluid step, with the bodies advanced in its drift.
+  /// One coupled step (the algorithm is written out in its definition).
   void step();
 
   double time() const { return sim_->time(); }
   const sph::Simulation<D>& fluid() const { return *sim_; }
-  std::size_t bodyCount() const { return bodies_.size(); }
-  const RigidBody& body(std::size_t k) const { return *bodies_[k]; }
+  std::size_t structureCount() const { return structures_.size(); }
+  const Structure& structure(std::size_t k) const { return *structures_[k]; }
+  /// The bodies of the case file, structures 0 .. bodyCount()-1.
+  std::size_t bodyCount() const { return specs_.size(); }
+  const RigidBody& body(std::size_t k) const;
   const BodySpec& spec(std::size_t k) const { return specs_[k]; }
-  /// Loads from the last rate evaluation (the ones the next advance uses).
+  /// Resultant loads from the last rate evaluation (the ones the next
+  /// advance uses), moments about the structure's loadReference().
   const BodyLoads& loads(std::size_t k) const { return loads_[k]; }
-  std::size_t structureParticles(std::size_t k) const { return count_[k]; }
-  /// Wall time spent in the coupling (load sums, body advance, particle
-  /// motion) since construction [s].
+  /// The structure's interface points (its particles in the fluid at the start).
+  std::size_t structureParticles(std::size_t k) const {
+    return structures_[k]->referencePoints().size();
+  }
+  /// Structure advances per fluid step in the last step (> 1 where the
+  /// structure's stable dt is below the fluid's).
+  int subcycles(std::size_t k) const { return subcycles_[k]; }
+  /// Wall time spent in the coupling (structure advance, exchanges) since
+  /// construction [s].
   double couplingSeconds() const { return couplingSeconds_; }
 
  private:
-  void computeLoads();
-  void move(double tNew, double dt, sph::Particles<D>& p);
+  void placeStructures();
+  void gatherLoads();
 
   std::vector<BodySpec> specs_;
-  std::vector<std::unique_ptr<RigidBody>> bodies_;
+  std::vector<std::unique_ptr<Structure>> structures_;
   std::vector<BodyLoads> loads_;
-  std::vector<std::size_t> count_;
-  std::vector<Vec3> localById_;  ///< body coordinates of each structure particle, by id
-  std::vector<Vec3> ghostById_;  ///< body coordinates of its mDBC ghost node, by id
+  std::vector<InterfaceLoads> exchange_;  ///< per structure, the fluid's forces on its points
+  std::vector<InterfaceState> state_;     ///< per structure, its points' kinematics
+  std::vector<std::size_t> pointById_;    ///< interface point of each structure particle, by id
+  std::vector<int> subcycles_;
   double couplingSeconds_ = 0.0;
   std::unique_ptr<sph::Simulation<D>> sim_;
 };

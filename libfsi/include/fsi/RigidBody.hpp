@@ -10,6 +10,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace fsi {
 
@@ -87,6 +88,19 @@ class RigidBody {
   /// Angular momentum about the centre of mass, world frame.
   Vec3 angularMomentum() const;
   const RigidBodyParams& params() const;
+
+  /// The body's state: time, position, orientation, velocity, angular
+  /// velocity and the load set for the next advance (20 numbers).
+  std::vector<double> saveState() const;
+  /// Puts back a state saveState() returned (the next advance() then gives
+  /// what it gave after that save, bit for bit).
+  void restoreState(const std::vector<double>& state);
+  /// The largest dt one advance() takes stably with the default classical
+  /// RK4: substeps * 2.5 / |lambda|, lambda the stiffest spring DOF's
+  /// eigenvalue (|lambda| = sqrt(k/m), or its overdamped root); infinite
+  /// without springs. RK4's stability region reaches |lambda dt| = 2.78 on
+  /// the negative real axis and 2.83 on the imaginary one.
+  double stableDt() const;
 
  private:
   struct Impl;

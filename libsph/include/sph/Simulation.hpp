@@ -2,7 +2,6 @@
 /// \file Simulation.hpp
 /// The weakly compressible SPH solver of the LS-DYNA fluid formulation.
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <memory>
 #include <sph/Eos.hpp>
@@ -52,6 +51,12 @@ template <int D>
 struct StepPhases;
 }  // namespace detail
 
+/// How drift() moves the structure particles (kind Structure).
+enum class StructureDrift {
+  WithVelocity,  ///< x += dt v like every other particle
+  Placed         ///< left where they are: the caller places them (placeStructure)
+};
+
 /// A fluid particle nearer than this many dp to a boundary particle has
 /// reached the boundary's surface: counted as a penetration (Diagnostics).
 inline constexpr double kPenetrationGap = 0.5;
@@ -81,7 +86,29 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
+  /// One step: beginStep(), drift(), endStep().
   void step();
+
+  /// The step in its phases, for a coupler that places the structure
+  /// particles itself between the drift and the evaluation:
+  ///
+  ///     const double dt = sim.beginStep();  // kick to v^{n+1/2}, continuity at x^n
+  ///     sim.drift(sph::StructureDrift::Placed);  // x^{n+1}, rho*; time() is t^{n+1}
+  ///     sim.placeStructure([&](sph::Particles<D>& p) { ... });  // x, v, ghost at t^{n+1}
+  ///     sim.endStep();  // evaluate at x^{n+1}, correct rho, kick to v^{n+1}
+  ///
+  /// Each phase throws sph::Error when called out of this order.
+  double beginStep();
+  void drift(StructureDrift structure = StructureDrift::WithVelocity);
+  /// Between drift() and endStep(): calls place(particles), which must set
+  /// x, v (and ghost, for mDBC) of the particles of kind Structure and
+  /// change nothing else.
+  template <class Place>
+  void placeStructure(Place&& place) {
+    requirePhase(Phase::Drifted, "placeStructure");
+    place(pts_);
+  }
+  void endStep();
 
   double time() const { return t_; }
   std::int64_t steps() const { return nsteps_; }
@@ -111,12 +138,6 @@ class Simulation {
   const std::array<std::vector<double>, D>& structurePressureForce() const { return fpress_; }
   const std::array<std::vector<double>, D>& structureViscousForce() const { return fvisc_; }
 
-  /// Moves the structure particles during each step's drift instead of
-  /// x += dt v: called as motion(t_new, dt, particles), it must set x and v
-  /// of every particle of kind Structure (and nothing else).
-  using StructureMotion = std::function<void(double, double, Particles<D>&)>;
-  void setStructureMotion(StructureMotion motion) { motion_ = std::move(motion); }
-
  private:
   // The step's phases: step() runs them in their order; they are not a
   // library user's to call out of it. Tests reach them through
@@ -128,22 +149,17 @@ class Simulation {
   /// Recomputes accelerations and density rates for the current state
   /// (first, with the modified boundary, the boundary densities).
   void computeRates();
-  /// Modified dynamic boundary (numerics.boundary = Modified; no-op
-  /// otherwise): sets the density of each boundary particle that has a
-  /// ghost offset from the fluid around its ghost node, by the first-order
-  /// consistent (linear-exact) estimate of density and gradient there,
-  /// extrapolated back to the particle; the zeroth-order (Shepard) estimate
-  /// where the moment matrix is near singular (determinant < 1e-3), rho0
-  /// where no fluid is within 2h of the ghost node.
-  void applyModifiedBoundary();
+  /// The boundary model's densities (mDBC; nothing for the dynamic
+  /// boundary): see BoundaryModel.hpp.
+  void applyBoundaryModel();
 
   /// Recomputes the density rates only (continuity with current velocities).
   void computeDensityRates();
 
   struct Impl;
+  enum class Phase { Ready, Kicked, Drifted };
+  void requirePhase(Phase want, const char* call) const;
   void init();
-  void sortByCell();
-  void removeOutside();
   void updateGates();
 
   CaseParams params_;
@@ -160,7 +176,8 @@ class Simulation {
   std::size_t penetrations_ = 0;
   double closest_ = std::numeric_limits<double>::infinity(), closestTime_ = 0.0;
   std::array<std::vector<double>, D> fpress_, fvisc_;
-  StructureMotion motion_;
+  Phase phase_ = Phase::Ready;
+  double dt_ = 0.0;  // of the step under way
   std::unique_ptr<Impl> impl_;
 };
 

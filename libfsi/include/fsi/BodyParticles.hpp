@@ -1,0 +1,69 @@
+#pragma once
+/// \file BodyParticles.hpp
+/// Bodies given by shape (a case file's [[body]] blocks) and the fluid's
+/// particle set with them: each body's volume near its surface carries
+/// boundary particles (kind Structure) on the fluid's lattice, and the
+/// fluid where a body is, is not created.
+#include <array>
+#include <fsi/RigidBody.hpp>
+#include <fsi/Structure.hpp>
+#include <memory>
+#include <optional>
+#include <sph/Geometry.hpp>
+#include <sph/Params.hpp>
+#include <sph/Particles.hpp>
+#include <string>
+#include <vector>
+
+namespace fsi {
+
+struct BodySpec {
+  enum class Shape {
+    Box,      ///< `box` (edges along the axes)
+    Cylinder  ///< `centre`, `radius`, `length` along axis `axis` (2D: a disc)
+  };
+  std::string name = "body";
+  Shape shape = Shape::Box;
+  sph::Box box;
+  Vec3 centre{};
+  double radius = 0.0;
+  double length = 0.0;
+  int axis = 2;
+  double density = 0.0;         ///< [kg/m^3]: mass and inertia from the shape (2D: per metre)
+  std::optional<double> mass;   ///< or given [kg; kg/m in 2D]
+  std::optional<Mat3> inertia;  ///< or given, about the centre of mass [kg m^2]
+  int layers = 3;               ///< particle layers under the surface
+  std::array<Dof, 6> dofs{};    ///< 2D: z and the rotations about x, y are fixed
+  int substeps = 1;             ///< structure steps per fluid step
+  std::string options_prefix = "structure_";
+};
+
+/// A body's interface points: the lattice sites of spacing dp aligned with
+/// its box (or centred on its cylinder) within `layers` spacings of its
+/// surface, and the mDBC ghost offset of each (twice the vector to the
+/// nearest point of the surface).
+struct BodyPoints {
+  std::vector<Vec3> position, ghost;
+};
+template <int D>
+BodyPoints bodyPoints(const BodySpec& body, double dp);
+
+/// The rigid-body parameters of a body (mass and inertia from its shape
+/// unless given; 2D: per metre of depth, moving in the x-y plane).
+template <int D>
+RigidBodyParams rigidBodyParams(const BodySpec& body, const sph::CaseParams& fluid);
+
+/// The rigid structure of a body: its parameters and its interface points.
+template <int D>
+std::unique_ptr<Structure> makeRigidStructure(const BodySpec& body, const sph::CaseParams& fluid);
+
+/// The case's particles less the fluid inside any body, then each
+/// structure's interface points as particles of kind Structure (group k for
+/// structures[k], density rho0, the fluid's particle mass). Ids are 0..N-1
+/// in that order, so the structure particles come last, in point order.
+template <int D>
+sph::Particles<D> particlesWithBodies(const sph::CaseParams& fluid,
+                                      const std::vector<BodySpec>& bodies,
+                                      const std::vector<std::unique_ptr<Structure>>& structures);
+
+}  // namespace fsi

@@ -1,0 +1,62 @@
+#include "Ordering.hpp"
+
+#include <type_traits>
+
+namespace sph::detail {
+
+template <int D>
+void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s,
+                   std::size_t& lostFluid, std::size_t& lostBoundary) {
+  const std::size_t n = P.size();
+  std::size_t keep = 0;
+  std::vector<std::uint32_t>& order = s.order;
+  order.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    std::array<double, D> pos;
+    for (int d = 0; d < D; ++d) pos[d] = P.x[d][i];
+    if (grid.cellOf(pos) >= 0) {
+      order.push_back(static_cast<std::uint32_t>(i));
+      ++keep;
+    } else if (P.isFluid(i)) {
+      ++lostFluid;
+    } else {
+      ++lostBoundary;
+    }
+  }
+  if (keep == n) return;
+  P.forEachField([&](auto& f) {
+    for (std::size_t k = 0; k < keep; ++k) f[k] = f[order[k]];  // order[k] >= k: in place
+    f.resize(keep);
+  });
+}
+
+template <int D>
+void sortByCell(Particles<D>& P, CellGrid<D>& grid, OrderingScratch& s) {
+  std::vector<std::uint32_t>& order = s.order;
+  grid.sort(P.x, order);
+  const std::size_t n = P.size();
+  auto permute = [&](auto& f, auto& tmp) {
+    tmp.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) tmp[k] = f[order[k]];
+    f.swap(tmp);
+  };
+  P.forEachField([&](auto& f) {
+    using T = typename std::decay_t<decltype(f)>::value_type;
+    if constexpr (std::is_same_v<T, double>)
+      permute(f, s.f64);
+    else if constexpr (std::is_same_v<T, std::int64_t>)
+      permute(f, s.i64);
+    else
+      permute(f, s.i32);
+  });
+}
+
+template void removeOutside<2>(Particles<2>&, const CellGrid<2>&, OrderingScratch&, std::size_t&,
+                               std::size_t&);
+template void removeOutside<3>(Particles<3>&, const CellGrid<3>&, OrderingScratch&, std::size_t&,
+                               std::size_t&);
+template void sortByCell<2>(Particles<2>&, CellGrid<2>&, OrderingScratch&);
+template void sortByCell<3>(Particles<3>&, CellGrid<3>&, OrderingScratch&);
+
+}  // namespace sph::detail

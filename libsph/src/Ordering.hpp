@@ -1,0 +1,35 @@
+#pragma once
+/// \file Ordering.hpp
+/// Particle ordering: particles leave the set when they leave the domain's
+/// grid, and the rest are kept sorted by cell (the pair loops read each
+/// cell's particles as one contiguous run).
+#include <cstdint>
+#include <sph/NeighborGrid.hpp>
+#include <sph/Particles.hpp>
+#include <vector>
+
+namespace sph::detail {
+
+/// Scratch arrays the ordering reuses between steps.
+struct OrderingScratch {
+  std::vector<std::uint32_t> order;
+  std::vector<double> f64;
+  std::vector<std::int64_t> i64;
+  std::vector<std::int32_t> i32;
+  std::size_t bytes() const {
+    return order.capacity() * 4 + f64.capacity() * 8 + i64.capacity() * 8 + i32.capacity() * 4;
+  }
+};
+
+/// Removes the particles outside the grid, keeping the others in their
+/// order; adds the removed ones to lostFluid or lostBoundary by kind.
+template <int D>
+void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s,
+                   std::size_t& lostFluid, std::size_t& lostBoundary);
+
+/// Sorts every field of the particles by cell (the grid's counting sort;
+/// stable, so equal cells keep their order).
+template <int D>
+void sortByCell(Particles<D>& P, CellGrid<D>& grid, OrderingScratch& s);
+
+}  // namespace sph::detail

@@ -1,0 +1,224 @@
+// The structure interface as the rigid bodies implement it, and the
+// coupler's use of it: save/restore, the stable time step and the
+// sub-cycling it drives, rigid interface kinematics, loads to force and
+// moment; and the fluid's step phases the coupler calls.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fsi/Coupler.hpp>
+#include <fsi/Error.hpp>
+#include <fsi/RigidStructure.hpp>
+#include <sph/Error.hpp>
+
+#include "TestUtil.hpp"
+
+namespace {
+
+using fsi::Dof;
+using fsi::Vec3;
+
+fsi::RigidBodyParams springBody(double m, double k, double c) {
+  fsi::RigidBodyParams p;
+  p.name = "spring";
+  p.mass = m;
+  p.inertia = fsi::boxInertia(m, {0.2, 0.2, 0.2});
+  for (auto& d : p.dofs) d.mode = Dof::Mode::Fixed;
+  p.dofs[1] = {Dof::Mode::Spring, k, c, {}};
+  p.velocity = {0.0, 1.0, 0.0};
+  return p;
+}
+
+TEST(RigidStructure, SaveAndRestoreRepeatAStepBitForBit) {
+  fsi::RigidBodyParams p = springBody(2.0, 50.0, 0.5);
+  p.dofs[5] = {Dof::Mode::Free, 0.0, 0.0, {}};
+  p.angular_velocity = {0.0, 0.0, 3.0};
+  fsi::RigidStructure s(p, {{0.1, 0.0, 0.0}, {0.0, 0.1, 0.0}}, {{0.0, 0.0, 0.0}, {0, 0, 0}});
+  fsi::InterfaceLoads L;
+  L.point = {0, 1};
+  L.position = {{0.1, 0.0, 0.0}, {0.0, 0.1, 0.0}};
+  L.pressure = {{0.0, 2.0, 0.0}, {1.0, 0.0, 0.0}};
+  L.viscous = {{0.0, 0.1, 0.0}, {0.0, 0.0, 0.0}};
+  s.setLoads(L);
+  s.advance(0.01);
+  const fsi::Structure::State saved = s.saveState();
+  fsi::InterfaceState a, b;
+  s.advance(0.01);
+  s.advance(0.02);
+  s.interfaceState(a);
+  const double t = s.time();
+  s.restoreState(saved);
+  EXPECT_EQ(s.time(), 0.01);
+  s.advance(0.01);
+  s.advance(0.02);
+  s.interfaceState(b);
+  EXPECT_EQ(s.time(), t);
+  for (std::size_t k = 0; k < 2; ++k)
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_EQ(a.position[k][d], b.position[k][d]);
+      EXPECT_EQ(a.velocity[k][d], b.velocity[k][d]);
+    }
+  // The load is part of the state: a different load after the save is undone.
+  s.restoreState(saved);
+  L.pressure[0][1] = -50.0;
+  s.setLoads(L);
+  s.restoreState(saved);
+  s.advance(0.01);
+  s.advance(0.02);
+  s.interfaceState(b);
+  EXPECT_EQ(a.position[0][1], b.position[0][1]);
+  EXPECT_THROW(s.restoreState({1.0, 2.0}), fsi::Error);
+}
+
+TEST(RigidStructure, InterfacePointsMoveRigidly) {
+  fsi::RigidBodyParams p;
+  p.name = "turning";
+  p.mass = 1.0;
+  p.inertia = fsi::boxInertia(1.0, {0.2, 0.2, 0.2});
+  p.position = {1.0, 2.0, 0.0};
+  p.velocity = {0.5, 0.0, 0.0};
+  p.angular_velocity = {0.0, 0.0, 2.0};
+  const std::vector<Vec3> pts{{1.1, 2.0, 0.0}, {1.0, 2.3, 0.0}};
+  fsi::RigidStructure s(p, pts, {{0.1, 0.0, 0.0}, {0.0, 0.2, 0.0}});
+  for (int k = 0; k < 50; ++k) s.advance(0.01);  // free, torque free: 1 rad, 0.25 m
+  fsi::InterfaceState st;
+  s.interfaceState(st);
+  const Vec3 c = s.loadReference();
+  EXPECT_NEAR(c[0], 1.25, 1e-12);  // uniform motion: round-off only
+  for (std::size_t k = 0; k < 2; ++k) {
+    const double rx = st.position[k][0] - c[0], ry = st.position[k][1] - c[1];
+    const double r0 = std::hypot(pts[k][0] - 1.0, pts[k][1] - 2.0);
+    EXPECT_NEAR(std::hypot(rx, ry), r0, 1e-12);  // rotation keeps lengths
+    // Its angle grew by omega t = 1 rad (RK4 on a quaternion: ~1e-9).
+    const double a0 = std::atan2(pts[k][1] - 2.0, pts[k][0] - 1.0);
+    EXPECT_NEAR(std::remainder(std::atan2(ry, rx) - a0 - 1.0, 2 * M_PI), 0.0, 1e-8);
+    // v = V + omega x r.
+    EXPECT_NEAR(st.velocity[k][0], 0.5 - 2.0 * ry, 1e-9);
+    EXPECT_NEAR(st.velocity[k][1], 2.0 * rx, 1e-9);
+    // The ghost offset turns with the body, length kept.
+    EXPECT_NEAR(std::hypot(st.ghost[k][0], st.ghost[k][1]), k == 0 ? 0.1 : 0.2, 1e-12);
+    EXPECT_NEAR(rx * st.ghost[k][1] - ry * st.ghost[k][0], 0.0, 1e-12);  // still radial
+  }
+}
+
+TEST(RigidStructure, LoadsActAsTheirForceAndMoment) {
+  fsi::RigidBodyParams p;
+  p.name = "pushed";
+  p.mass = 2.0;
+  p.inertia = fsi::boxInertia(2.0, {0.2, 0.2, 0.2});  // I = m (a^2 + b^2) / 12 = 0.01333
+  fsi::RigidStructure s(p, {{0.1, 0.0, 0.0}, {-0.1, 0.0, 0.0}}, {{0, 0, 0}, {0, 0, 0}});
+  fsi::InterfaceLoads L;
+  L.point = {1, 0};  // the fluid's order, not the points'
+  L.position = {{-0.1, 0.0, 0.0}, {0.1, 0.0, 0.0}};
+  L.pressure = {{0.0, -1.0, 0.0}, {0.0, 2.0, 0.0}};  // net 1 N up, moment 0.3 N m about z
+  L.viscous = {{0.0, 0.0, 0.0}, {0.0, 0.5, 0.0}};    // +0.5 N, +0.05 N m
+  s.setLoads(L);
+  s.advance(0.1);
+  const fsi::RigidBody& b = s.body();
+  // Constant load: RK4 exact for a linear velocity (round-off).
+  EXPECT_NEAR(b.velocity()[1], 1.5 / 2.0 * 0.1, 1e-14);
+  const double I = 2.0 * (0.04 + 0.04) / 12.0;
+  EXPECT_NEAR(b.angularVelocity()[2], 0.35 / I * 0.1, 1e-12);
+}
+
+TEST(RigidBody, StableDtBoundsTheSpring) {
+  const double m = 2.0, k = 800.0;  // omega = 20 rad/s
+  fsi::RigidBody free(springBody(m, 0.0, 0.0));
+  EXPECT_TRUE(std::isinf(free.stableDt()));
+  auto p = springBody(m, k, 0.0);
+  p.substeps = 3;
+  const double limit = fsi::RigidBody(p).stableDt();
+  EXPECT_NEAR(limit, 3 * 2.5 / 20.0, 1e-15);
+  // The bound is real: one RK4 step per advance at the limit keeps the
+  // undamped oscillator's amplitude (RK4 damps at |lambda dt| = 2.5), 30 %
+  // beyond RK4's imaginary-axis limit of 2.83 it grows.
+  auto amplitude = [&](double dt) {
+    auto q = springBody(m, k, 0.0);
+    fsi::RigidBody b(q);
+    double worst = 0.0;
+    for (int n = 0; n < 200; ++n) {
+      b.advance(dt);
+      worst = std::max(worst, std::abs(b.position()[1]) * 20.0 + std::abs(b.velocity()[1]));
+    }
+    return worst;  // in units of the initial velocity 1 m/s
+  };
+  const double at = limit / 3.0;
+  EXPECT_LT(amplitude(at), 2.0);
+  EXPECT_GT(amplitude(1.3 * 2.83 / 20.0), 100.0);
+  // Overdamped: the larger root c/2m + sqrt((c/2m)^2 - w^2) sets it.
+  const double c = 200.0;  // c/2m = 50, w = 20: root 50 + 45.83
+  EXPECT_NEAR(fsi::RigidBody(springBody(m, k, c)).stableDt(),
+              2.5 / (50.0 + std::sqrt(2500.0 - 400.0)), 1e-15);
+}
+
+/// A 2D box of fluid with one box body: the case the coupler tests below use.
+sph::CaseParams smallCase() {
+  auto p = sphtest::params(2, 0.05);
+  sph::FluidBlock fb;
+  fb.box.max = {0.6, 0.6, 0.0};
+  p.fluid_blocks = {fb};
+  p.gravity = std::array<double, 3>{0.0, -9.81, 0.0};
+  return p;
+}
+fsi::BodySpec smallBody(double stiffness) {
+  fsi::BodySpec b;
+  b.box.min = {0.2, 0.2, 0.0};
+  b.box.max = {0.35, 0.35, 0.0};
+  b.density = 800.0;
+  b.layers = 2;
+  b.dofs[0].mode = Dof::Mode::Fixed;
+  b.dofs[5].mode = Dof::Mode::Fixed;
+  b.dofs[1] = {Dof::Mode::Spring, stiffness, 0.0, {}};
+  return b;
+}
+
+TEST(CouplerStep, SubcyclesAStiffStructure) {
+  const auto p = smallCase();
+  // Soft spring: one advance per fluid step.
+  fsi::Coupler<2> soft(p, {smallBody(10.0)});
+  soft.step();
+  EXPECT_EQ(soft.subcycles(0), 1);
+  // Mass 800 x 0.15^2 = 18 kg/m; k = 1e10 N/m: omega = 23570 rad/s, stable
+  // dt 0.11 ms against the fluid's ~0.6 ms (c0 = 20 m/s, h = 0.065 m).
+  fsi::Coupler<2> stiff(p, {smallBody(1e10)});
+  const double limit = stiff.structure(0).stableDt();
+  ASSERT_LT(limit, 0.5 * stiff.fluid().nextDt());
+  const double y0 = stiff.body(0).position()[1];
+  double worst = 0.0;
+  for (int k = 0; k < 30; ++k) {
+    const double dt = stiff.fluid().nextDt();
+    stiff.step();
+    EXPECT_EQ(stiff.subcycles(0), static_cast<int>(std::ceil(dt / limit)));
+    worst = std::max(worst, std::abs(stiff.body(0).position()[1] - y0));
+  }
+  // The static deflection under the body's net weight (~ 18 kg/m x 9.81 / 1e10)
+  // is 0.02 um; one RK4 step of the fluid's dt (|lambda dt| ~ 7) would grow
+  // the spring's motion by orders of magnitude each step.
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST(SimulationPhases, StepIsItsPhasesAndTheOrderIsEnforced) {
+  auto p = smallCase();
+  sph::Simulation<2> a(p), b(p);
+  for (int k = 0; k < 5; ++k) {
+    a.step();
+    const double dt = b.beginStep();
+    EXPECT_THROW(b.beginStep(), sph::Error);
+    EXPECT_THROW(b.endStep(), sph::Error);
+    b.drift();
+    EXPECT_THROW(b.drift(), sph::Error);
+    b.placeStructure([](sph::Particles<2>&) {});
+    b.endStep();
+    EXPECT_EQ(a.time(), b.time());
+    EXPECT_GT(dt, 0.0);
+  }
+  EXPECT_THROW(b.placeStructure([](sph::Particles<2>&) {}), sph::Error);
+  EXPECT_THROW(b.drift(), sph::Error);
+  const auto &A = a.particles(), &B = b.particles();
+  ASSERT_EQ(A.size(), B.size());
+  for (std::size_t i = 0; i < A.size(); ++i) {
+    EXPECT_EQ(A.rho[i], B.rho[i]);
+    for (int d = 0; d < 2; ++d) EXPECT_EQ(A.x[d][i], B.x[d][i]);
+  }
+}
+
+}  // namespace
