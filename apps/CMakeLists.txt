@@ -1,5 +1,5 @@
 # The case-file reader is a library of its own so that the tests can use it.
-add_library(sphfsi_case STATIC CaseFile.cpp)
+add_library(sphfsi_case STATIC CaseFile.cpp CaseSchema.cpp CaseSchemaDoc.cpp TomlReader.cpp)
 target_include_directories(sphfsi_case PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphfsi_case
   PUBLIC sph_headers fsi::fsi
@@ -8,3 +8,7 @@ target_link_libraries(sphfsi_case
 add_executable(sphfsi main.cpp Run.cpp)
 target_link_libraries(sphfsi PRIVATE sphfsi_options sphfsi_case sph::sph fsi::fsi CLI11::CLI11 fmt::fmt)
 target_compile_definitions(sphfsi PRIVATE SPHFSI_VERSION="${PROJECT_VERSION}")
+
+# Prints docs/case-files.md from the case schema (CaseSchema.cpp).
+add_executable(sphfsi-case-doc CaseDoc.cpp)
+target_link_libraries(sphfsi-case-doc PRIVATE sphfsi_options sphfsi_case sph::sph)

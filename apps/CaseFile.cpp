@@ -1,7 +1,8 @@
 /// \file CaseFile.cpp
-/// TOML case file -> sph::CaseParams. Every key is checked for type and range
-/// here, with the file position in the message; the physical consistency of
-/// the whole case is left to sph::validate().
+/// TOML case file -> sph::CaseParams and the bodies. The keys, ranges,
+/// defaults and options come from the case schema (CaseSchema.cpp); each
+/// section's reader here adds what a table cannot say (keys that depend on
+/// each other, names, geometry that cannot be meant).
 #include "CaseFile.hpp"
 
 #include <fmt/format.h>
@@ -10,19 +11,17 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
-#include <climits>
 #include <cmath>
-#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <initializer_list>
-#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
 #include <utility>
 #include <vector>
+
+#include "TomlReader.hpp"
 
 #if !TOML_EXCEPTIONS
 #error "CaseFile.cpp needs toml++ with exceptions enabled"
@@ -31,176 +30,12 @@
 namespace sphfsi::app {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-/// "FILE:LINE:COL", or "FILE" where toml++ has no position.
-std::string location(const std::string& file, const toml::source_position& pos) {
-  if (pos.line == 0) return file;
-  return fmt::format("{}:{}:{}", file, pos.line, pos.column);
-}
-
-bool before(const toml::source_position& a, const toml::source_position& b) {
-  return a.line < b.line || (a.line == b.line && a.column < b.column);
-}
-
-/// `s` with control characters escaped, so that a message stays on one line.
-std::string escaped(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\r') {
-      out += "\\r";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
-std::string_view typeName(toml::node_type t) {
-  switch (t) {
-    case toml::node_type::table:
-      return "a table";
-    case toml::node_type::array:
-      return "an array";
-    case toml::node_type::string:
-      return "a string";
-    case toml::node_type::integer:
-      return "an integer";
-    case toml::node_type::floating_point:
-      return "a floating-point number";
-    case toml::node_type::boolean:
-      return "a boolean";
-    case toml::node_type::date:
-      return "a date";
-    case toml::node_type::time:
-      return "a time";
-    case toml::node_type::date_time:
-      return "a date-time";
-    case toml::node_type::none:
-      break;
-  }
-  return "nothing";
-}
-
-/// A numeric interval; an infinite bound is not mentioned in messages.
-struct Range {
-  double lo = -kInf;
-  double hi = kInf;
-  bool lo_open = false;
-  bool hi_open = false;
-
-  [[nodiscard]] bool contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
-  [[nodiscard]] std::string describe() const {
-    if (hi == kInf) return fmt::format("{} {}", lo_open ? ">" : ">=", lo);
-    return fmt::format("in {}{}, {}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
-  }
-};
-constexpr Range kPositive{0.0, kInf, true, false};
-constexpr Range kNonNegative{0.0, kInf, false, false};
-
-/// A table of the case file together with its names in messages.
-struct Table {
-  const toml::table* tbl = nullptr;  ///< null: the (optional) table is absent
-  std::string path;                  ///< key prefix: "" (top level), "numerics", "wall[2]"
-  std::string title;                 ///< "top level", "[numerics]", "[[wall]]"
-
-  [[nodiscard]] const toml::node* get(std::string_view key) const {
-    return tbl != nullptr ? tbl->get(key) : nullptr;
-  }
-  [[nodiscard]] std::string keyOf(std::string_view key) const {
-    return path.empty() ? std::string(key) : fmt::format("{}.{}", path, key);
-  }
-  /// Where the key itself (not its value) is written.
-  [[nodiscard]] toml::source_position keyPos(std::string_view key) const {
-    auto it = tbl->find(key);
-    const toml::source_position pos = it->first.source().begin;
-    return pos.line != 0 ? pos : it->second.source().begin;
-  }
-};
-
-/// Checks whether `s` is non-empty and made of [A-Za-z0-9_] (and '-' if `dash`).
-bool isIdentifier(std::string_view s, bool dash) {
-  if (s.empty()) return false;
-  return std::all_of(s.begin(), s.end(), [dash](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-           (dash && c == '-');
-  });
-}
-
-std::string quotedList(std::initializer_list<std::string_view> items) {
-  std::string out;
-  for (std::string_view s : items) {
-    if (!out.empty()) out += ", ";
-    out += fmt::format("\"{}\"", s);
-  }
-  return out;
-}
-
-class Reader {
+class Reader : TomlReader {
  public:
-  explicit Reader(const std::string& file) : file_(file) {}
-
+  explicit Reader(const std::string& file) : TomlReader(file) {}
   Case read(const toml::table& top);
 
  private:
-  // ---- errors ----
-  [[noreturn]] void fail(const toml::source_position& pos, std::string_view msg) const {
-    throw CaseError(fmt::format("{}: error: {}", location(file_, pos), msg));
-  }
-  [[noreturn]] void failKey(const toml::node& n, std::string_view key, std::string_view msg) const {
-    fail(n.source().begin, fmt::format("key '{}': {}", key, msg));
-  }
-  [[noreturn]] void wrongType(const toml::node& n, std::string_view key,
-                              std::string_view expected) const {
-    failKey(n, key, fmt::format("expected {}, got {}", expected, typeName(n.type())));
-  }
-  [[noreturn]] void missing(const Table& t, std::string_view key, std::string_view meaning) const {
-    // Top-level keys have no enclosing table written in the file.
-    const toml::source_position pos =
-        (t.tbl != nullptr && !t.path.empty()) ? t.tbl->source().begin : toml::source_position{};
-    fail(pos, fmt::format("missing key '{}' ({})", t.keyOf(key), meaning));
-  }
-  /// `key` may not be given here; `why` completes "key 'K': ...".
-  void forbid(const Table& t, std::string_view key, std::string_view why) const {
-    if (t.get(key) != nullptr) fail(t.keyPos(key), fmt::format("key '{}': {}", t.keyOf(key), why));
-  }
-
-  // ---- structure ----
-  void checkKeys(const Table& t, std::initializer_list<std::string_view> known) const;
-  Table subTable(const Table& parent, std::string_view key) const;
-  std::vector<Table> entries(const Table& parent, std::string_view key) const;
-
-  // ---- values ----
-  double toNumber(const toml::node& n, std::string_view key) const;
-  std::optional<double> number(const Table& t, std::string_view key, Range r) const;
-  double number(const Table& t, std::string_view key, Range r, double dflt) const {
-    return number(t, key, r).value_or(dflt);
-  }
-  double requiredNumber(const Table& t, std::string_view key, Range r,
-                        std::string_view meaning) const;
-  std::optional<std::int64_t> integer(const Table& t, std::string_view key, std::int64_t lo,
-                                      std::int64_t hi) const;
-  std::optional<bool> boolean(const Table& t, std::string_view key) const;
-  std::optional<std::string> string(const Table& t, std::string_view key) const;
-  /// Index of the value in `options`, which are listed in the message otherwise.
-  std::optional<std::size_t> choice(const Table& t, std::string_view key,
-                                    std::initializer_list<std::string_view> options) const;
-  /// An array of exactly `n` numbers; `what` explains `n` in the message.
-  std::optional<std::array<double, 3>> vector(const Table& t, std::string_view key, std::size_t n,
-                                              std::string_view what) const;
-  std::array<double, 3> requiredVector(const Table& t, std::string_view key, std::size_t n,
-                                       std::string_view what, std::string_view meaning) const;
-  sph::Box box(const Table& t) const;
-
-  // ---- sections ----
   void readCase(const Table& top, sph::CaseParams& p);
   void readFluid(const Table& top, sph::FluidParams& f) const;
   void readNumerics(const Table& top, sph::NumericsParams& n) const;
@@ -216,183 +51,14 @@ class Reader {
   void checkGeometry(const Table& top, const Case& c) const;
   /// The DOF named by key `key` of `t` ("x", "y", "z", "rx", "ry", "rz").
   std::size_t dofIndex(const Table& t, std::string_view key, const toml::node& n) const;
-
-  [[nodiscard]] std::string perDimension() const {
-    return fmt::format("one per dimension; dimension = {}", dim_);
-  }
-
-  const std::string& file_;
-  int dim_ = 2;
 };
-
-void Reader::checkKeys(const Table& t, std::initializer_list<std::string_view> known) const {
-  if (t.tbl == nullptr) return;
-  // toml++ iterates in key order; report the first unknown key in file order.
-  const toml::key* first = nullptr;
-  for (auto&& [k, v] : *t.tbl) {
-    if (std::find(known.begin(), known.end(), k.str()) != known.end()) continue;
-    if (first == nullptr || before(k.source().begin, first->source().begin)) first = &k;
-  }
-  if (first == nullptr) return;
-  std::string names;
-  for (std::string_view s : known) names += fmt::format("{}{}", names.empty() ? "" : ", ", s);
-  const std::string_view where = t.path.empty() ? "at top level" : "in ";
-  fail(t.keyPos(first->str()),
-       fmt::format("unknown key '{}' {}{} (known: {})", escaped(t.keyOf(first->str())), where,
-                   t.path.empty() ? "" : t.title, names));
-}
-
-Table Reader::subTable(const Table& parent, std::string_view key) const {
-  Table t{nullptr, parent.keyOf(key), ""};
-  t.title = fmt::format("[{}]", t.path);
-  if (const toml::node* n = parent.get(key)) {
-    t.tbl = n->as_table();
-    if (t.tbl == nullptr) wrongType(*n, t.path, "a table");
-  }
-  return t;
-}
-
-std::vector<Table> Reader::entries(const Table& parent, std::string_view key) const {
-  std::vector<Table> out;
-  const toml::node* n = parent.get(key);
-  if (n == nullptr) return out;
-  const std::string name = parent.keyOf(key);
-  const toml::array* arr = n->as_array();
-  if (arr == nullptr) wrongType(*n, name, fmt::format("an array of tables ([[{}]])", name));
-  for (std::size_t i = 0; i < arr->size(); ++i) {
-    const toml::node& e = *arr->get(i);
-    const std::string path = fmt::format("{}[{}]", name, i);
-    if (!e.is_table()) wrongType(e, path, "a table");
-    out.push_back(Table{e.as_table(), path, fmt::format("[[{}]]", name)});
-  }
-  return out;
-}
-
-double Reader::toNumber(const toml::node& n, std::string_view key) const {
-  double v = 0.0;
-  if (const auto* i = n.as_integer()) {
-    v = static_cast<double>(i->get());
-  } else if (const auto* f = n.as_floating_point()) {
-    v = f->get();
-  } else {
-    wrongType(n, key, "a number");
-  }
-  if (!std::isfinite(v)) failKey(n, key, fmt::format("must be a finite number, got {}", v));
-  return v;
-}
-
-std::optional<double> Reader::number(const Table& t, std::string_view key, Range r) const {
-  const toml::node* n = t.get(key);
-  if (n == nullptr) return std::nullopt;
-  const double v = toNumber(*n, t.keyOf(key));
-  if (!r.contains(v)) failKey(*n, t.keyOf(key), fmt::format("must be {}, got {}", r.describe(), v));
-  return v;
-}
-
-double Reader::requiredNumber(const Table& t, std::string_view key, Range r,
-                              std::string_view meaning) const {
-  const std::optional<double> v = number(t, key, r);
-  if (!v) missing(t, key, meaning);
-  return *v;
-}
-
-std::optional<std::int64_t> Reader::integer(const Table& t, std::string_view key, std::int64_t lo,
-                                            std::int64_t hi) const {
-  const toml::node* n = t.get(key);
-  if (n == nullptr) return std::nullopt;
-  const auto* i = n->as_integer();
-  if (i == nullptr) wrongType(*n, t.keyOf(key), "an integer");
-  const std::int64_t v = i->get();
-  if (v < lo || v > hi) {
-    const std::string range =
-        (hi == INT_MAX && v < lo) ? fmt::format(">= {}", lo) : fmt::format("in [{}, {}]", lo, hi);
-    failKey(*n, t.keyOf(key), fmt::format("must be {}, got {}", range, v));
-  }
-  return v;
-}
-
-std::optional<bool> Reader::boolean(const Table& t, std::string_view key) const {
-  const toml::node* n = t.get(key);
-  if (n == nullptr) return std::nullopt;
-  const auto* b = n->as_boolean();
-  if (b == nullptr) wrongType(*n, t.keyOf(key), "a boolean");
-  return b->get();
-}
-
-std::optional<std::string> Reader::string(const Table& t, std::string_view key) const {
-  const toml::node* n = t.get(key);
-  if (n == nullptr) return std::nullopt;
-  const auto* s = n->as_string();
-  if (s == nullptr) wrongType(*n, t.keyOf(key), "a string");
-  return s->get();
-}
-
-std::optional<std::size_t> Reader::choice(const Table& t, std::string_view key,
-                                          std::initializer_list<std::string_view> options) const {
-  const std::optional<std::string> s = string(t, key);
-  if (!s) return std::nullopt;
-  const auto it = std::find(options.begin(), options.end(), *s);
-  if (it == options.end()) {
-    failKey(*t.get(key), t.keyOf(key),
-            fmt::format("must be {}{}, got \"{}\"", options.size() == 2 ? "" : "one of ",
-                        options.size() == 2 ? fmt::format("\"{}\" or \"{}\"", *options.begin(),
-                                                          *(options.begin() + 1))
-                                            : quotedList(options),
-                        escaped(*s)));
-  }
-  return static_cast<std::size_t>(it - options.begin());
-}
-
-std::optional<std::array<double, 3>> Reader::vector(const Table& t, std::string_view key,
-                                                    std::size_t n, std::string_view what) const {
-  const toml::node* node = t.get(key);
-  if (node == nullptr) return std::nullopt;
-  const std::string name = t.keyOf(key);
-  const toml::array* arr = node->as_array();
-  if (arr == nullptr) wrongType(*node, name, fmt::format("an array of numbers ({})", what));
-  std::array<double, 3> v{};
-  for (std::size_t i = 0; i < arr->size(); ++i) {
-    const double x = toNumber(*arr->get(i), fmt::format("{}[{}]", name, i));
-    if (i < v.size()) v[i] = x;
-  }
-  if (arr->size() != n) {
-    failKey(
-        *node, name,
-        fmt::format("must have {} number{} ({}), got {}", n, n == 1 ? "" : "s", what, arr->size()));
-  }
-  return v;
-}
-
-std::array<double, 3> Reader::requiredVector(const Table& t, std::string_view key, std::size_t n,
-                                             std::string_view what,
-                                             std::string_view meaning) const {
-  const auto v = vector(t, key, n, what);
-  if (!v) missing(t, key, fmt::format("{}, {}", meaning, what));
-  return *v;
-}
-
-sph::Box Reader::box(const Table& t) const {
-  const auto d = static_cast<std::size_t>(dim_);
-  sph::Box b;
-  b.min = requiredVector(t, "min", d, perDimension(), "lower corner of the box");
-  b.max = requiredVector(t, "max", d, perDimension(), "upper corner of the box");
-  for (std::size_t i = 0; i < d; ++i) {
-    if (!(b.min[i] < b.max[i])) {
-      failKey(*t.get("max"), t.keyOf("max"),
-              fmt::format("must be greater than min in every component, got max[{}] = {} <= "
-                          "min[{}] = {}",
-                          i, b.max[i], i, b.min[i]));
-    }
-  }
-  return b;
-}
 
 // ---------------------------------------------------------------------------
 
 void Reader::readCase(const Table& top, sph::CaseParams& p) {
   const Table t = subTable(top, "case");
   if (t.tbl == nullptr) missing(top, "case", "the [case] table with name and dimension");
-  checkKeys(t, {"name", "dimension"});
+  checkKeys(t);
 
   const std::optional<std::string> name = string(t, "name");
   if (!name) missing(t, "name", "name of the case: letters, digits, '_' and '-'");
@@ -416,10 +82,9 @@ void Reader::readCase(const Table& top, sph::CaseParams& p) {
 
 void Reader::readFluid(const Table& top, sph::FluidParams& f) const {
   const Table t = subTable(top, "fluid");
-  checkKeys(t, {"density", "gamma", "sound_speed", "bulk_modulus", "max_velocity", "viscosity",
-                "q1", "q2", "boundary_viscosity"});
-  f.rho0 = number(t, "density", kPositive, f.rho0);
-  f.gamma = number(t, "gamma", Range{1.0, kInf, true, false}, f.gamma);
+  checkKeys(t);
+  f.rho0 = numberOr(t, "density");
+  f.gamma = numberOr(t, "gamma");
 
   // Exactly one of the three ways of fixing c0; the second one in the file is the error.
   const std::string_view first = [&]() -> std::string_view {
@@ -437,18 +102,17 @@ void Reader::readFluid(const Table& top, sph::FluidParams& f) const {
                      "given, but '{}' is given too (line {})",
                      t.keyOf(k), t.keyOf(first), t.keyPos(first).line));
   }
-  f.sound.c0 = number(t, "sound_speed", kPositive);
-  f.sound.k0 = number(t, "bulk_modulus", kPositive);
-  f.sound.max_velocity = number(t, "max_velocity", kPositive);
+  f.sound.c0 = number(t, "sound_speed");
+  f.sound.k0 = number(t, "bulk_modulus");
+  f.sound.max_velocity = number(t, "max_velocity");
   if (first.empty()) {
     missing(t, "sound_speed", "or bulk_modulus or max_velocity: fixes c0 of the Murnaghan EOS");
   }
 
-  f.viscosity = number(t, "viscosity", kNonNegative, f.viscosity);
-  f.q1 = number(t, "q1", kNonNegative, f.q1);
-  f.q2 = number(t, "q2", kNonNegative, f.q2);
-  f.boundary_viscosity =
-      number(t, "boundary_viscosity", Range{0.0, 1.0, false, false}, f.boundary_viscosity);
+  f.viscosity = numberOr(t, "viscosity");
+  f.q1 = numberOr(t, "q1");
+  f.q2 = numberOr(t, "q2");
+  f.boundary_viscosity = numberOr(t, "boundary_viscosity");
 }
 
 void Reader::readNumerics(const Table& top, sph::NumericsParams& n) const {
@@ -456,28 +120,23 @@ void Reader::readNumerics(const Table& top, sph::NumericsParams& n) const {
   if (t.tbl == nullptr) {
     missing(top, "numerics", "the [numerics] table with at least spacing and end_time");
   }
-  checkKeys(t, {"spacing", "kernel", "h_factor", "cfl", "max_dt", "shepard_every",
-                "density_diffusion", "boundary", "end_time"});
-  n.spacing = requiredNumber(t, "spacing", kPositive, "initial particle spacing dp [m]");
-  if (const auto k = choice(t, "kernel", {"cubic_spline", "wendland_c2"})) {
-    n.kernel = *k == 0 ? sph::KernelType::CubicSpline : sph::KernelType::WendlandC2;
-  }
-  n.h_factor = number(t, "h_factor", Range{1.0, 3.0, false, false}, n.h_factor);
-  n.cfl = number(t, "cfl", Range{0.0, 1.0, true, false}, n.cfl);
-  n.max_dt = number(t, "max_dt", kNonNegative, n.max_dt);
-  n.shepard_every =
-      static_cast<int>(integer(t, "shepard_every", 0, INT_MAX).value_or(n.shepard_every));
-  n.density_diffusion =
-      number(t, "density_diffusion", Range{0.0, 1.0, false, false}, n.density_diffusion);
-  if (const auto b = choice(t, "boundary", {"dynamic", "mdbc"})) {
-    n.boundary = *b == 0 ? sph::BoundaryType::Dynamic : sph::BoundaryType::Modified;
-  }
-  n.end_time = requiredNumber(t, "end_time", kPositive, "simulated time [s]");
+  checkKeys(t);
+  n.spacing = requiredNumber(t, "spacing", "initial particle spacing dp [m]");
+  n.kernel =
+      choiceOr(t, "kernel") == 0 ? sph::KernelType::CubicSpline : sph::KernelType::WendlandC2;
+  n.h_factor = numberOr(t, "h_factor");
+  n.cfl = numberOr(t, "cfl");
+  n.max_dt = numberOr(t, "max_dt");
+  n.shepard_every = integerOr(t, "shepard_every");
+  n.density_diffusion = numberOr(t, "density_diffusion");
+  n.boundary =
+      choiceOr(t, "boundary") == 0 ? sph::BoundaryType::Dynamic : sph::BoundaryType::Modified;
+  n.end_time = requiredNumber(t, "end_time", "simulated time [s]");
 }
 
 void Reader::readPhysics(const Table& top, sph::CaseParams& p) const {
   const Table t = subTable(top, "physics");
-  checkKeys(t, {"gravity"});
+  checkKeys(t);
   if (const auto g = vector(t, "gravity", static_cast<std::size_t>(dim_), perDimension())) {
     p.gravity = *g;
   }
@@ -494,48 +153,46 @@ void Reader::readFluidBlocks(const Table& top, sph::CaseParams& p) const {
     missing(top, "fluid_block", meaning);
   }
   for (const Table& t : blocks) {
-    checkKeys(t, {"min", "max", "hydrostatic"});
+    checkKeys(t);
     sph::FluidBlock b;
     b.box = box(t);
-    b.hydrostatic = boolean(t, "hydrostatic").value_or(b.hydrostatic);
+    b.hydrostatic = booleanOr(t, "hydrostatic");
     p.fluid_blocks.push_back(b);
   }
 }
 
 void Reader::readWalls(const Table& top, sph::CaseParams& p) const {
   for (const Table& t : entries(top, "wall")) {
-    checkKeys(t, {"shape", "min", "max", "layers", "open_top"});
+    checkKeys(t);
     sph::WallSpec w;
-    const auto shape = choice(t, "shape", {"tank", "block"});
+    const auto shape = choice(t, "shape");
     if (!shape) missing(t, "shape", "\"tank\" or \"block\"");
     w.shape = *shape == 0 ? sph::WallSpec::Shape::Tank : sph::WallSpec::Shape::Block;
     w.box = box(t);
-    w.layers = static_cast<int>(integer(t, "layers", 1, 10).value_or(w.layers));
+    w.layers = integerOr(t, "layers");
     if (w.shape == sph::WallSpec::Shape::Block) {
       forbid(t, "open_top", "only allowed when shape = \"tank\", not with shape = \"block\"");
     }
-    w.open_top = boolean(t, "open_top").value_or(w.open_top);
+    w.open_top = booleanOr(t, "open_top");
     p.walls.push_back(w);
   }
 }
 
 void Reader::readGates(const Table& top, sph::CaseParams& p) const {
   for (const Table& t : entries(top, "gate")) {
-    checkKeys(t, {"min", "max", "motion", "speed", "start_time"});
+    checkKeys(t);
     sph::GateSpec g;
     g.box = box(t);
-    const auto motion = choice(t, "motion", {"remove", "lift"});
     g.motion =
-        motion.value_or(0) == 0 ? sph::GateSpec::Motion::Remove : sph::GateSpec::Motion::Lift;
+        choiceOr(t, "motion") == 0 ? sph::GateSpec::Motion::Remove : sph::GateSpec::Motion::Lift;
     if (g.motion == sph::GateSpec::Motion::Remove) {
       forbid(t, "speed", "only allowed when motion = \"lift\", not with motion = \"remove\"");
       forbid(t, "start_time",
              "only allowed when motion = \"lift\" (a removed gate is gone at t = 0)");
     } else {
-      g.speed = requiredNumber(t, "speed", kPositive,
-                               "lift speed [m/s], required when motion = \"lift\"");
+      g.speed = requiredNumber(t, "speed", "lift speed [m/s], required when motion = \"lift\"");
     }
-    g.start_time = number(t, "start_time", kNonNegative, g.start_time);
+    g.start_time = numberOr(t, "start_time");
     p.gates.push_back(g);
   }
 }
@@ -543,21 +200,21 @@ void Reader::readGates(const Table& top, sph::CaseParams& p) const {
 void Reader::readDomain(const Table& top, sph::CaseParams& p) const {
   const Table t = subTable(top, "domain");
   if (t.tbl == nullptr) return;
-  checkKeys(t, {"min", "max"});
+  checkKeys(t);
   p.domain = box(t);
 }
 
 void Reader::readOutput(const Table& top, sph::OutputParams& o) const {
   const Table t = subTable(top, "output");
-  checkKeys(t, {"frame_interval", "probe_interval"});
-  o.frame_interval = number(t, "frame_interval", kNonNegative, o.frame_interval);
-  o.probe_interval = number(t, "probe_interval", kNonNegative, o.probe_interval);
+  checkKeys(t);
+  o.frame_interval = numberOr(t, "frame_interval");
+  o.probe_interval = numberOr(t, "probe_interval");
 }
 
 void Reader::readProbes(const Table& top, sph::CaseParams& p) const {
   std::map<std::string, std::pair<std::string, toml::source_index>> seen;  // name -> (key, line)
   for (const Table& t : entries(top, "probe")) {
-    checkKeys(t, {"name", "type", "position", "min_height"});
+    checkKeys(t);
     sph::ProbeSpec pr;
 
     const std::optional<std::string> name = string(t, "name");
@@ -576,7 +233,7 @@ void Reader::readProbes(const Table& top, sph::CaseParams& p) const {
     seen.emplace(*name, std::pair{t.keyOf("name"), nameNode.source().begin.line});
     pr.name = *name;
 
-    const auto type = choice(t, "type", {"pressure", "surface_height", "front", "velocity"});
+    const auto type = choice(t, "type");
     if (!type) missing(t, "type", "\"pressure\", \"surface_height\", \"front\" or \"velocity\"");
     const auto d = static_cast<std::size_t>(dim_);
     switch (*type) {
@@ -606,7 +263,7 @@ void Reader::readProbes(const Table& top, sph::CaseParams& p) const {
              fmt::format("only allowed when type = \"front\", not with type = \"{}\"",
                          *string(t, "type")));
     }
-    pr.min_height = number(t, "min_height", kNonNegative, pr.min_height);
+    pr.min_height = numberOr(t, "min_height");
     p.probes.push_back(pr);
   }
 }
@@ -629,8 +286,7 @@ std::size_t Reader::dofIndex(const Table& t, std::string_view key, const toml::n
 
 void Reader::readBodies(const Table& top, Case& c) const {
   for (const Table& t : entries(top, "body")) {
-    checkKeys(t, {"name", "shape", "min", "max", "centre", "radius", "length", "axis", "density",
-                  "mass", "layers", "substeps", "fixed", "spring", "prescribed"});
+    checkKeys(t);
     fsi::BodySpec b;
     const auto name = string(t, "name");
     if (!name) missing(t, "name", "names the loads file loads/<name>.csv");
@@ -640,7 +296,7 @@ void Reader::readBodies(const Table& top, Case& c) const {
       if (other.name == *name)
         failKey(*t.get("name"), t.keyOf("name"), fmt::format("duplicate body name \"{}\"", *name));
     b.name = *name;
-    const auto shape = choice(t, "shape", {"box", "cylinder"});
+    const auto shape = choice(t, "shape");
     if (!shape) missing(t, "shape", "\"box\" or \"cylinder\"");
     if (*shape == 0) {
       b.shape = fsi::BodySpec::Shape::Box;
@@ -652,47 +308,47 @@ void Reader::readBodies(const Table& top, Case& c) const {
       for (const char* k : {"min", "max"}) forbid(t, k, "only allowed when shape = \"box\"");
       b.centre = requiredVector(t, "centre", static_cast<std::size_t>(dim_), perDimension(),
                                 "centre of the cylinder [m]");
-      b.radius = requiredNumber(t, "radius", kPositive, "radius of the cylinder [m]");
+      b.radius = requiredNumber(t, "radius", "radius of the cylinder [m]");
       if (dim_ == 3) {
-        b.length = requiredNumber(t, "length", kPositive, "length of the cylinder [m]");
-        b.axis = static_cast<int>(choice(t, "axis", {"x", "y", "z"}).value_or(2));
+        b.length = requiredNumber(t, "length", "length of the cylinder [m]");
+        b.axis = static_cast<int>(choiceOr(t, "axis"));
       } else {
         forbid(t, "length", "not allowed in 2D (the cylinder is a disc)");
         forbid(t, "axis", "not allowed in 2D (the cylinder is a disc)");
       }
     }
-    const auto density = number(t, "density", kPositive);
-    const auto mass = number(t, "mass", kPositive);
+    const auto density = number(t, "density");
+    const auto mass = number(t, "mass");
     if (density && mass) failKey(*t.get("mass"), t.keyOf("mass"), "give density or mass, not both");
     if (!density && !mass) missing(t, "density", "or mass: the body's mass follows from it");
     if (density) b.density = *density;
     if (mass) b.mass = *mass;
-    b.layers = static_cast<int>(integer(t, "layers", 1, 10).value_or(b.layers));
-    b.substeps = static_cast<int>(integer(t, "substeps", 1, 1000).value_or(b.substeps));
+    b.layers = integerOr(t, "layers");
+    b.substeps = integerOr(t, "substeps");
     if (const toml::node* f = t.get("fixed")) {
       const auto* arr = f->as_array();
       if (arr == nullptr) wrongType(*f, t.keyOf("fixed"), "an array");
       for (const toml::node& e : *arr) b.dofs[dofIndex(t, "fixed", e)].mode = fsi::Dof::Mode::Fixed;
     }
     for (const Table& s : entries(t, "spring")) {
-      checkKeys(s, {"dof", "stiffness", "damping"});
+      checkKeys(s);
       const toml::node* d = s.get("dof");
       if (d == nullptr) missing(s, "dof", "which degree of freedom the spring acts on");
       fsi::Dof& dof = b.dofs[dofIndex(s, "dof", *d)];
       dof.mode = fsi::Dof::Mode::Spring;
-      dof.stiffness = requiredNumber(s, "stiffness", kNonNegative, "[N/m] or [N m/rad]");
-      dof.damping = number(s, "damping", kNonNegative, 0.0);
+      dof.stiffness = requiredNumber(s, "stiffness", "[N/m] or [N m/rad]");
+      dof.damping = numberOr(s, "damping");
     }
     for (const Table& s : entries(t, "prescribed")) {
-      checkKeys(s, {"dof", "velocity", "amplitude", "frequency", "phase"});
+      checkKeys(s);
       const toml::node* d = s.get("dof");
       if (d == nullptr) missing(s, "dof", "which degree of freedom follows the law");
       fsi::Dof& dof = b.dofs[dofIndex(s, "dof", *d)];
       dof.mode = fsi::Dof::Mode::Prescribed;
-      dof.law.velocity = number(s, "velocity", Range{}, 0.0);
-      dof.law.amplitude = number(s, "amplitude", Range{}, 0.0);
-      dof.law.frequency = number(s, "frequency", kNonNegative, 0.0);
-      dof.law.phase = number(s, "phase", Range{}, 0.0);
+      dof.law.velocity = numberOr(s, "velocity");
+      dof.law.amplitude = numberOr(s, "amplitude");
+      dof.law.frequency = numberOr(s, "frequency");
+      dof.law.phase = numberOr(s, "phase");
     }
     c.bodies.push_back(b);
   }
@@ -700,14 +356,13 @@ void Reader::readBodies(const Table& top, Case& c) const {
 
 void Reader::readPetsc(const Table& top, Case& c) const {
   const Table t = subTable(top, "petsc");
-  checkKeys(t, {"options"});
+  checkKeys(t);
   c.petsc_options = string(t, "options").value_or("");
 }
 
 Case Reader::read(const toml::table& top_table) {
-  const Table top{&top_table, "", "top level"};
-  checkKeys(top, {"case", "fluid", "numerics", "physics", "fluid_block", "wall", "gate", "domain",
-                  "output", "probe", "body", "petsc"});
+  const Table top{&top_table, "", "top level", ""};
+  checkKeys(top);
   Case c;
   sph::CaseParams& p = c.fluid;
   readCase(top, p);  // first: sets the dimension the arrays are checked against

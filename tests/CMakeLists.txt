@@ -13,6 +13,7 @@ add_executable(sph_unit_tests
   unit/test_mdbc.cpp
   unit/test_momentum.cpp
   unit/test_casefile.cpp
+  unit/test_case_schema.cpp
   unit/test_simulation.cpp
   unit/test_pair_terms.cpp)
 target_link_libraries(sph_unit_tests PRIVATE sphfsi_options sph::sph sphfsi_case GTest::gtest_main)

@@ -5,8 +5,10 @@
 /// and the library takes them by const reference.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sph {
@@ -132,7 +134,38 @@ struct CaseParams {
   }
 };
 
-/// Checks ranges and consistency; throws sph::Error naming the parameter.
+/// An interval of allowed values; an infinite bound is not mentioned in
+/// messages.
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  bool hi_open = false;
+  bool contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  /// "> 0", ">= 0", "in (0, 1]", "in [1, 10]".
+  std::string describe() const;
+};
+
+/// The allowed range of one numeric parameter, named by its case-file key
+/// ("fluid.q1", "wall.layers"). This table is the one place the ranges are
+/// written: validate() checks a CaseParams against it, and the case-file
+/// reader checks each key against it at the key's line.
+struct ParamRange {
+  const char* key;
+  Range range;
+  /// The values the parameter takes in a case: one for a scalar, one per
+  /// entry for a key of an array of tables, none where it does not apply
+  /// (an unset option, a gate's speed unless it lifts).
+  std::vector<double> (*values)(const CaseParams&);
+};
+const std::vector<ParamRange>& paramRanges();
+/// The range of `key`; throws sph::Error for a key the table lacks.
+const Range& paramRange(std::string_view key);
+
+/// Checks ranges (paramRanges()) and consistency; throws sph::Error naming
+/// the parameter.
 void validate(const CaseParams& p);
 
 }  // namespace sph

@@ -1,0 +1,11 @@
+// sphfsi-case-doc: prints the case-file reference generated from the case
+// schema. Regenerate the page with
+//   build/apps/sphfsi-case-doc > docs/case-files.md
+#include <iostream>
+
+#include "CaseSchema.hpp"
+
+int main() {
+  std::cout << sphfsi::app::schema::markdown();
+  return 0;
+}
