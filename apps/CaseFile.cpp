@@ -17,6 +17,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <sph/Geometry.hpp>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -234,7 +235,9 @@ void Reader::readProbes(const Table& top, sph::CaseParams& p) const {
     pr.name = *name;
 
     const auto type = choice(t, "type");
-    if (!type) missing(t, "type", "\"pressure\", \"surface_height\", \"front\" or \"velocity\"");
+    if (!type)
+      missing(t, "type",
+              "\"pressure\", \"surface_height\", \"front\", \"velocity\" or \"wall_pressure\"");
     const auto d = static_cast<std::size_t>(dim_);
     switch (*type) {
       case 0:
@@ -253,6 +256,11 @@ void Reader::readProbes(const Table& top, sph::CaseParams& p) const {
         pr.position =
             requiredVector(t, "position", d, perDimension(), "point where the velocity is sampled");
         break;
+      case 4:
+        pr.type = sph::ProbeSpec::Type::WallPressure;
+        pr.position = requiredVector(t, "position", d, perDimension(),
+                                     "a point on a wall face, or within dp of it in the fluid");
+        break;
       default:
         pr.type = sph::ProbeSpec::Type::Front;
         forbid(t, "position", "not allowed when type = \"front\" (a front probe has no position)");
@@ -264,6 +272,11 @@ void Reader::readProbes(const Table& top, sph::CaseParams& p) const {
                          *string(t, "type")));
     }
     pr.min_height = numberOr(t, "min_height");
+    if (pr.type != sph::ProbeSpec::Type::WallPressure)
+      forbid(t, "radius",
+             fmt::format("only allowed when type = \"wall_pressure\", not with type = \"{}\"",
+                         *string(t, "type")));
+    pr.radius = numberOr(t, "radius");
     p.probes.push_back(pr);
   }
 }
@@ -431,6 +444,13 @@ void Reader::checkGeometry(const Table& top, const Case& c) const {
   const std::vector<Table> probes = entries(top, "probe");
   for (std::size_t k = 0; k < p.probes.size(); ++k) {
     const sph::ProbeSpec& pr = p.probes[k];
+    if (pr.type == sph::ProbeSpec::Type::WallPressure &&
+        !sph::wallFaceAt(p, pr.position, p.numerics.spacing)) {
+      fail(probes[k].keyPos("position"),
+           fmt::format("key '{}': the wall-pressure probe '{}' is on no wall face: it must lie on "
+                       "the wetted face of a [[wall]] or within dp = {:g} m of it in the fluid",
+                       probes[k].keyOf("position"), pr.name, p.numerics.spacing));
+    }
     if (pr.type != sph::ProbeSpec::Type::Pressure && pr.type != sph::ProbeSpec::Type::Velocity)
       continue;
     auto at = [&](std::string_view what) {

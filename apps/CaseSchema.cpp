@@ -326,22 +326,28 @@ by its own height upward (room for splashes).)"});
             "[m/s], written as the columns `<name>_vx`, `<name>_vy` (and `<name>_vz` in 3D); "
             "`\"surface_height\"`: top of the highest connected fluid particle within dp/2 "
             "(horizontally) of `position` [m]; `\"front\"`: largest x of connected fluid above "
-            "`min_height`, plus dp/2 [m]",
+            "`min_height`, plus dp/2 [m]; `\"wall_pressure\"`: the normal stress the fluid puts "
+            "on a wall face at `position` [Pa] (below)",
             kAny,
-            {"pressure", "surface_height", "front", "velocity"},
+            {"pressure", "surface_height", "front", "velocity", "wall_pressure"},
             true},
            {"position",
             T::Vector,
             "",
             "m",
-            "pressure, velocity: the point (`dimension` numbers); surface_height: the "
-            "horizontal coordinates (`dimension` − 1 numbers); not for front",
+            "pressure, velocity: the point (`dimension` numbers); wall_pressure: a point on a "
+            "wall's wetted face or within dp of it in the fluid (`dimension` numbers); "
+            "surface_height: the horizontal coordinates (`dimension` − 1 numbers); not for front",
             kAny,
             {},
             false,
             "`dimension` or `dimension` − 1"},
            {"min_height", T::Number, "0", "m", "front only: ignore fluid below this height",
             lib("probe.min_height")},
+           {"radius", T::Number, "0", "m",
+            "wall_pressure only: radius of the face patch averaged over (a sensor's radius); 0 = "
+            "one dp",
+            lib("probe.radius")},
        },
        R"("Connected" fluid has at least two other fluid particles within 1.5 dp, so
 isolated droplets do not count. A probe with no fluid to measure (no fluid
@@ -350,17 +356,27 @@ particle within 2h of a pressure or velocity probe) writes `nan`.
 A pressure or velocity probe inside a `[[body]]` or a `shape = "block"`
 wall is an error naming its `position`: there is no fluid there to read.
 
-**Where to put a pressure probe near a wall.** A pressure or velocity probe
-sums over the fluid particles within 2h of it; boundary particles do not
-enter. For now: put it at least one dp from the wall's surface into the
-fluid, and where fluid is within 2h of it (else it writes `nan`). A probe
-closer to the wall reads a truncated kernel sum: much of its support lies
-in the wall, where there is no fluid, and the Shepard normalisation turns
-what is left into a one-sided average of the fluid beside the probe, not
-the pressure at the wall. (Up to 2h = 2.6 dp from the wall the support is
-still cut, less so.) The shipped probes follow this: `buchner2d`'s `p` sits
-1 dp in front of the far wall, `dambreak2d`'s `p_wall` 0.004 m (1.6 dp) off
-the closed wall.)"});
+**Pressure on a wall: `wall_pressure`.** A `"pressure"` probe sums over
+the fluid particles within 2h of its point; boundary particles do not
+enter, so near a wall it reads a truncated kernel sum (much of its support
+lies in the wall, and the Shepard normalisation turns what is left into a
+one-sided average of the fluid beside the point), and what it reads there
+depends on the gap the boundary model keeps between the water and the
+wall. A `"wall_pressure"` probe reads what the wall carries instead: the
+pressure part of the fluid's pair forces (eq. 5) on the wall particles
+behind a patch of the face (those within `radius` of the probe along the
+face, through all the wall's layers), their component along the face's
+normal summed and divided by the patch's area (its first-layer particles
+times dp in 2D, dp² in 3D). It is the momentum the water and the wall
+exchange there, whatever the boundary model, and the same sum the body
+loads are; in a settled tank it reads ρ g × depth at the face
+(`Hydrostatic.WallPressureProbesReadTheHydrostaticPressure`). Its
+`position` must lie on the wetted face of a `[[wall]]` (a tank's inner
+face, a block's outer face; not a gate) or within dp of it in the fluid,
+else `sphfsi check` names the key; the face is the nearest such one. It is
+a sample of the step it is written at, like every probe (not an average
+over `probe_interval`). Use `"pressure"` probes at least one dp off walls,
+for the pressure in the water.)"});
   s.push_back(
       {"body",
        true,

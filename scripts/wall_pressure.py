@@ -1,14 +1,22 @@
 #!/usr/bin/python3
-"""Wall pressure of the 2D dam break against Buchner's experiment.
+"""Wall pressure of a dam break against the experiment's wall sensors.
 
-Reads RUN/probes.csv (column `p`, the pressure 0.2 H above the bed in front
-of the far wall) of one or more runs of data/cases/buchner2d.toml and
-prints, in windows of 0.5 in T = t sqrt(g/H), the mean of p/(rho0 g H) for
-the experiment (data/validation/buchner2d) and for each run, then the mean
-over the run-up window 4 <= T < 5.5 (after the first impact, before the
-plunging jet's second one) and its difference from the experiment's. Uses
-Debian's python3:
-    /usr/bin/python3 scripts/wall_pressure.py output/buchner2d [RUN...]
+    /usr/bin/python3 scripts/wall_pressure.py buchner  RUN [RUN...]
+    /usr/bin/python3 scripts/wall_pressure.py lobovsky RUN [RUN...]
+
+`buchner`: runs of data/cases/buchner2d.toml against Buchner's sensor
+(data/validation/buchner2d), the wall_pressure probe `p_wall` (and, for
+comparison, the pressure probe `p` one dp in front of the wall).
+`lobovsky`: runs of data/cases/lobovsky3d.toml against Lobovsky et al.'s
+sensors P1, P3, P4 (data/validation/lobovsky3d), the probes of those names.
+
+Both in p/(rho0 g H) against T = t sqrt(g/H), H = 0.3 m. For each sensor it
+prints the means over windows of 0.5 in T, then the metrics of
+docs/validation/buchner2d.md and lobovsky3d.md: the arrival (first T >= 2
+at which p/(rho0 g H) reaches 0.1), the impact peak (the largest value over
+2 <= T < 3.5) and the sustained pressure after it (the mean over
+4 <= T < 5.5, before the plunging jet's return), each with the run's
+difference from the experiment's. Uses Debian's python3.
 """
 import argparse
 import math
@@ -17,43 +25,85 @@ import os
 from series import read_series
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REF = os.path.join(HERE, "..", "data", "validation", "buchner2d", "buchner_2002_p_pysph.csv")
-H, G, RHO0 = 0.3, 9.81, 1000.0  # data/cases/buchner2d.toml
-RUNUP = (4.0, 5.5)
+DATA = os.path.join(HERE, "..", "data", "validation")
+H, G, RHO0 = 0.3, 9.81, 1000.0  # both cases
+IMPACT, SUSTAINED, ARRIVAL = (2.0, 3.5), (4.0, 5.5), 0.1
 
 
-def rows(path, col):
-    return list(zip(*read_series(path, col, drop_nan=True)))
+def reference(case):
+    """{sensor: [(T, p/(rho g H))]} of the experiment."""
+    if case == "buchner":
+        t, p = read_series(os.path.join(DATA, "buchner2d", "buchner_2002_p_pysph.csv"),
+                           "p_over_rho_g_H")
+        return {"p_wall": sorted(zip(t, p))}
+    out = {}
+    path = os.path.join(DATA, "lobovsky3d", "lobovsky_2014_pressure_pysph.csv")
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#") or line.startswith("sensor"):
+                continue
+            s, t, p = line.strip().split(",")
+            out.setdefault(s, []).append((float(t), float(p)))
+    return {k: sorted(v) for k, v in out.items()}
 
 
-def mean(series, lo, hi):
-    v = [p for t, p in series if lo <= t < hi]
+def run_series(run, col):
+    path = os.path.join(run, "probes.csv")
+    if not os.path.exists(path):
+        raise SystemExit(f"{run}: no probes.csv")
+    t, p = read_series(path, col, drop_nan=True)
+    scale = math.sqrt(G / H)
+    return [(a * scale, b / (RHO0 * G * H)) for a, b in zip(t, p)]
+
+
+def mean(s, lo, hi):
+    v = [p for t, p in s if lo <= t < hi]
     return sum(v) / len(v) if v else float("nan")
+
+
+def peak(s, lo, hi):
+    v = [(p, t) for t, p in s if lo <= t < hi]
+    return max(v) if v else (float("nan"), float("nan"))
+
+
+def arrival(s):
+    # From the impact window on: the digitized Buchner record oscillates
+    # around 0 by up to 0.16 before the water arrives.
+    return next((t for t, p in s if t >= IMPACT[0] and p >= ARRIVAL), float("nan"))
+
+
+def rel(a, b):
+    return f"{(a / b - 1) * 100:+4.0f}%"
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("case", choices=["buchner", "lobovsky"])
     ap.add_argument("runs", nargs="+")
     a = ap.parse_args()
-    exp = rows(REF, "p_over_rho_g_H")
-    scale = math.sqrt(G / H)
-    sims = []
-    for run in a.runs:
-        path = os.path.join(run, "probes.csv")
-        if not os.path.exists(path):
-            raise SystemExit(f"{run}: no probes.csv")
-        sims.append([(t * scale, p / (RHO0 * G * H)) for t, p in rows(path, "p")])
+    ref = reference(a.case)
     names = [os.path.basename(os.path.normpath(r)) for r in a.runs]
-    print("T            experiment " + " ".join(f"{n:>12s}" for n in names))
-    for k in range(4, 16):
-        lo = 0.5 * k
-        cells = [mean(s, lo, lo + 0.5) for s in sims]
-        print(f"{lo:4.1f}-{lo + 0.5:4.1f}    {mean(exp, lo, lo + 0.5):10.3f} "
-              + " ".join(f"{c:12.3f}" for c in cells))
-    e = mean(exp, *RUNUP)
-    print(f"run-up {RUNUP[0]}-{RUNUP[1]} {e:10.3f} "
-          + " ".join(f"{mean(s, *RUNUP):7.3f} ({(mean(s, *RUNUP) / e - 1) * 100:+3.0f}%)"
-                     for s in sims))
+    cols = list(ref)
+    if a.case == "buchner":
+        cols = ["p_wall", "p"]
+    for col in cols:
+        exp = ref.get(col, ref.get("p_wall"))
+        sims = [run_series(r, col) for r in a.runs]
+        print(f"== {col}" + ("  (pressure probe dp in front of the wall)" if col == "p" else ""))
+        print("T            experiment " + " ".join(f"{n:>12s}" for n in names))
+        for k in range(4, 15):
+            lo = 0.5 * k
+            print(f"{lo:4.1f}-{lo + 0.5:4.1f}    {mean(exp, lo, lo + 0.5):10.3f} "
+                  + " ".join(f"{mean(s, lo, lo + 0.5):12.3f}" for s in sims))
+        ea, (ep, et), em = arrival(exp), peak(exp, *IMPACT), mean(exp, *SUSTAINED)
+        print(f"arrival T      {ea:8.2f}   " + " ".join(f"{arrival(s):8.2f} ({arrival(s) - ea:+.2f})"
+                                                     for s in sims))
+        print(f"impact peak    {ep:8.3f}   "
+              + " ".join(f"{peak(s, *IMPACT)[0]:8.3f} ({rel(peak(s, *IMPACT)[0], ep)}) "
+                         f"at T {peak(s, *IMPACT)[1]:.2f}" for s in sims) + f"   (exp at T {et:.2f})")
+        print(f"sustained      {em:8.3f}   "
+              + " ".join(f"{mean(s, *SUSTAINED):8.3f} ({rel(mean(s, *SUSTAINED), em)})"
+                         for s in sims))
 
 
 if __name__ == "__main__":

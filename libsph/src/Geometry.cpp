@@ -196,4 +196,40 @@ template Box defaultDomain<3>(const Particles<3>&, double);
 template std::array<double, 2> ghostInsideBox<2>(const Box&, const std::array<double, 2>&);
 template std::array<double, 3> ghostInsideBox<3>(const Box&, const std::array<double, 3>&);
 
+std::vector<WallFace> wallFaces(const CaseParams& p) {
+  std::vector<WallFace> faces;
+  const int D = p.dimension;
+  for (std::size_t k = 0; k < p.walls.size(); ++k) {
+    const WallSpec& w = p.walls[k];
+    const bool tank = w.shape == WallSpec::Shape::Tank;
+    for (int a = 0; a < D; ++a)
+      for (int side = 0; side < 2; ++side) {
+        if (tank && w.open_top && a == D - 1 && side == 1) continue;  // no lid
+        WallFace f;
+        f.wall = k;
+        f.axis = a;
+        f.plane = side == 0 ? w.box.min[a] : w.box.max[a];
+        // A tank holds the fluid inside its box, a block outside.
+        f.normal = (side == 0) == tank ? 1.0 : -1.0;
+        f.lo = w.box.min;
+        f.hi = w.box.max;
+        faces.push_back(f);
+      }
+  }
+  return faces;
+}
+
+std::optional<WallFace> wallFaceAt(const CaseParams& p, const std::array<double, 3>& x,
+                                   double reach) {
+  constexpr double tol = 1e-9;  // [m]: on the face
+  std::optional<WallFace> best;
+  double bestDist = 0.0;
+  for (const WallFace& f : wallFaces(p)) {
+    const double s = f.distance(x);
+    if (s < -tol || s > reach || !f.spans(x, p.dimension, tol)) continue;
+    if (!best || s < bestDist) best = f, bestDist = s;
+  }
+  return best;
+}
+
 }  // namespace sph

@@ -78,6 +78,12 @@ const std::vector<ParamRange>& paramRanges() {
        [](P p) {
          return each(p.probes, [](const ProbeSpec& q, auto& v) { v.push_back(q.min_height); });
        }},
+      {"probe.radius", kNonNegative,
+       [](P p) {
+         return each(p.probes, [](const ProbeSpec& q, auto& v) {
+           if (q.type == ProbeSpec::Type::WallPressure) v.push_back(q.radius);
+         });
+       }},
       {"output.frame_interval", kNonNegative, [](P p) { return one(p.output.frame_interval); }},
       {"output.probe_interval", kNonNegative, [](P p) { return one(p.output.probe_interval); }},
   };

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <sph/Geometry.hpp>
 #include <sph/Kernel.hpp>
 #include <sph/Probes.hpp>
 
@@ -87,6 +88,69 @@ std::array<double, D> pointOf(const ProbeSpec& pr) {
   return x;
 }
 
+/// The normal stress the fluid puts on a wall face at the probe: the
+/// pressure part of the fluid's pair forces (eq. 5) on the wall particles
+/// behind a patch of the face (within `radius` of the probe along the face,
+/// through all the wall's layers), their normal component summed and
+/// divided by the patch's area (its first-layer particles times
+/// dp^(D-1)). NaN when the probe is on no face. This is what the wall
+/// carries there, whatever the boundary model keeps between the water and
+/// the wall: the pair forces are the momentum the two exchange.
+template <int D>
+double wallPressure(const Simulation<D>& sim, const ProbeSpec& pr) {
+  const CaseParams& prm = sim.params();
+  const double dp = prm.numerics.spacing, h = sim.h();
+  const auto face = wallFaceAt(prm, pr.position, dp);
+  if (!face) return std::numeric_limits<double>::quiet_NaN();
+  const double r = pr.radius > 0.0 ? pr.radius : dp;
+  const double depth = prm.walls[face->wall].layers * dp;
+  const auto& P = sim.particles();
+  const auto& eos = sim.eos();
+  auto prho2 = [&](std::uint32_t j) { return eos.pressure(P.rho[j]) / (P.rho[j] * P.rho[j]); };
+  double normalForce = 0.0;
+  std::size_t firstLayer = 0;
+  auto sum = [&](const auto& kern) {
+    const double reach = std::sqrt(r * r + depth * depth) + dp;
+    sim.grid().forEachCandidate(pointOf<D>(pr), reach, [&](std::uint32_t b) {
+      if (P.kind[b] != static_cast<std::int32_t>(Kind::Wall) || P.group[b] >= 0) return;  // gates
+      std::array<double, 3> xb{};
+      for (int d = 0; d < D; ++d) xb[d] = P.x[d][b];
+      const double s = face->distance(xb);  // negative: behind the face
+      if (s >= 0.0 || s <= -depth) return;
+      double t2 = 0.0;
+      for (int d = 0; d < D; ++d)
+        if (d != face->axis) t2 += (xb[d] - pr.position[d]) * (xb[d] - pr.position[d]);
+      if (t2 > r * r * (1.0 + 1e-12)) return;
+      // The patch's area: its first-layer particles on the face. Particles
+      // behind the face beyond its edge (a tank's corner block) carry part
+      // of the face's normal load too and count for the force only.
+      if (s > -dp && face->spans(xb, D, 0.0)) ++firstLayer;
+      const double pb = prho2(b);
+      double f = 0.0;  // the normal component of the force on b
+      std::array<double, D> pos;
+      for (int d = 0; d < D; ++d) pos[d] = xb[d];
+      sim.grid().forEachCandidate(pos, 2.0 * h, [&](std::uint32_t j) {
+        if (!P.isFluid(j)) return;
+        double dx[D], r2 = 0.0;
+        for (int d = 0; d < D; ++d) {
+          dx[d] = P.x[d][b] - P.x[d][j];
+          r2 += dx[d] * dx[d];
+        }
+        if (r2 >= 4.0 * h * h || r2 == 0.0) return;
+        f -= P.mass[j] * (pb + prho2(j)) * kern.F(std::sqrt(r2)) * dx[face->axis];
+      });
+      normalForce += P.mass[b] * f * face->normal;
+    });
+  };
+  if (prm.numerics.kernel == KernelType::CubicSpline)
+    sum(CubicSpline<D>(h));
+  else
+    sum(WendlandC2<D>(h));
+  if (firstLayer == 0) return std::numeric_limits<double>::quiet_NaN();
+  // The fluid pushes the wall away from itself, against the face normal.
+  return -normalForce / (static_cast<double>(firstLayer) * std::pow(dp, D - 1));
+}
+
 }  // namespace
 
 std::vector<std::string> probeColumns(const CaseParams& params) {
@@ -139,6 +203,9 @@ std::vector<double> evaluateProbes(const Simulation<D>& sim) {
         out.push_back(topConnected<D>(sim, select, key) + 0.5 * dp);
         break;
       }
+      case ProbeSpec::Type::WallPressure:
+        out.push_back(wallPressure<D>(sim, pr));
+        break;
       case ProbeSpec::Type::Front: {
         auto select = [&](std::size_t i) { return P.x[D - 1][i] > pr.min_height; };
         auto key = [&](std::size_t i) { return P.x[0][i]; };

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "support/CaseRun.hpp"
 
@@ -86,6 +88,52 @@ TEST(Hydrostatic, SettlesToHydrostaticPressure) { settles(sph::BoundaryType::Dyn
 // with the dynamic boundary; it is held to 25 %.
 TEST(Hydrostatic, SettlesToHydrostaticPressureWithMdbc) {
   settles(sph::BoundaryType::Modified, 0.25);
+}
+
+/// Wall-pressure probes on the bed and on both side walls of the settled
+/// tank, with either boundary model: each reads rho0 g (H - y) at its point
+/// of the face, averaged over the last 0.5 s (the column's remaining
+/// acoustic oscillation is ~1 % at the bottom).
+void wallProbes(sph::BoundaryType boundary) {
+  sph::CaseParams p = sphtest::shippedCase("hydrostatic2d");
+  p.numerics.boundary = boundary;
+  p.numerics.spacing = 0.01;
+  p.probes.clear();
+  const double H = 0.2, g = 9.81, rho0 = p.fluid.rho0;
+  const std::vector<std::array<double, 3>> at{
+      {0.2, 0.0, 0.0}, {0.0, 0.05, 0.0}, {0.4, 0.1, 0.0}, {0.0, 0.15, 0.0}, {0.1, 0.005, 0.0}};
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    sph::ProbeSpec pr;
+    pr.name = "w";
+    pr.name.append(std::to_string(k));  // (operator+ trips g++ 12's -Wrestrict)
+    pr.type = sph::ProbeSpec::Type::WallPressure;
+    pr.position = at[k];
+    p.probes.push_back(pr);
+  }
+  p.probes.back().radius = 0.025;  // a wider patch, 5 columns, 0.5 dp above the bed
+  sph::Simulation<2> sim(p);
+  const sphtest::Series s = sphtest::runSampled(sim, 2.0, 0.01);
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < s.t.size(); ++i)
+      if (s.t[i] >= 1.5) sum += s.probe[k][i], ++n;
+    const double y = k == at.size() - 1 ? 0.0 : at[k][1];  // the bed probe reads the bed
+    const double expect = rho0 * g * (H - y), mean = sum / n;
+    std::printf("wall pressure at (%.3f, %.3f): %.1f Pa, rho0 g (H - y) = %.1f Pa (%+.1f %%)\n",
+                at[k][0], at[k][1], mean, expect, 100.0 * (mean / expect - 1.0));
+    // 3 % of rho0 g H, the bound of the particle-pressure fit above: weak
+    // compressibility lowers the column by ~0.5 %, the wall's lattice
+    // offsets the face by up to dp/2 = 2.5 % of H.
+    EXPECT_NEAR(mean, expect, 0.03 * rho0 * g * H) << "probe " << k;
+  }
+}
+
+TEST(Hydrostatic, WallPressureProbesReadTheHydrostaticPressure) {
+  wallProbes(sph::BoundaryType::Dynamic);
+}
+TEST(Hydrostatic, WallPressureProbesReadTheHydrostaticPressureWithMdbc) {
+  wallProbes(sph::BoundaryType::Modified);
 }
 
 }  // namespace

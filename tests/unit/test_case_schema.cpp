@@ -3,6 +3,7 @@
 // them, and validate() checks every range of that table.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sph/Error.hpp>
 #include <sph/Params.hpp>
@@ -67,6 +68,10 @@ speed = 1.0
 [[probe]]
 name = "front"
 type = "front"
+[[probe]]
+name = "wall"
+type = "wall_pressure"
+position = [1.0, 0.1]
 [[body]]
 name = "b"
 shape = "box"
@@ -105,6 +110,7 @@ TEST(CaseSchema, DefaultsAreTheLibrarys) {
   EXPECT_EQ(p.walls.at(0).open_top, w.open_top);
   EXPECT_EQ(p.gates.at(0).start_time, sph::GateSpec{}.start_time);
   EXPECT_EQ(p.probes.at(0).min_height, sph::ProbeSpec{}.min_height);
+  EXPECT_EQ(p.probes.at(1).radius, sph::ProbeSpec{}.radius);
   const sph::OutputParams o;
   EXPECT_EQ(p.output.frame_interval, o.frame_interval);
   EXPECT_EQ(p.output.probe_interval, o.probe_interval);
@@ -130,7 +136,8 @@ TEST(Params, ValidateChecksEveryRangeOfTheTable) {
   for (const sph::ParamRange& r : sph::paramRanges()) {
     const std::string key = r.key;
     if (key == "fluid.bulk_modulus" || key == "fluid.max_velocity") continue;
-    EXPECT_EQ(r.values(p).size(), 1u) << key;
+    // min_height: both probes (a front and a wall-pressure one) carry one.
+    EXPECT_EQ(r.values(p).size(), key == "probe.min_height" ? 2u : 1u) << key;
   }
   auto message = [](const sph::CaseParams& q) -> std::string {
     try {
@@ -152,6 +159,46 @@ TEST(Params, ValidateChecksEveryRangeOfTheTable) {
   q = p;
   q.numerics.cfl = std::nan("");
   EXPECT_EQ(message(q), "numerics.cfl must be in (0, 1], got nan");
+}
+
+std::string errorOf(const std::string& text) {
+  try {
+    sphfsi::app::parseFullCase(text, "bare.toml");
+  } catch (const sphfsi::app::CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CaseFile, WallPressureProbes) {
+  const std::string ok = std::string(kBare) +
+                         "[[probe]]\nname = \"pw\"\ntype = \"wall_pressure\"\n"
+                         "position = [1.0, 0.15]\nradius = 0.02\n";
+  const sph::CaseParams p = sphfsi::app::parseFullCase(ok, "bare.toml").fluid;
+  EXPECT_EQ(p.probes.back().type, sph::ProbeSpec::Type::WallPressure);
+  EXPECT_EQ(p.probes.back().radius, 0.02);
+  // Off every face by more than dp = 0.02: the line of its position.
+  std::string off = ok;
+  off.replace(off.find("position = [1.0, 0.15]"), 22, "position = [0.95, 0.15]");
+  const auto line = 1 + std::count(off.begin(), off.begin() + off.find("position = [0.95"), '\n');
+  EXPECT_NE(errorOf(off).find("bare.toml:" + std::to_string(line) + ":"), std::string::npos)
+      << errorOf(off);
+  EXPECT_NE(errorOf(off).find("key 'probe[2].position': the wall-pressure probe 'pw' is on no "
+                              "wall face"),
+            std::string::npos)
+      << errorOf(off);
+  // radius belongs to wall_pressure probes only.
+  const std::string bad = std::string(kBare) +
+                          "[[probe]]\nname = \"pp\"\ntype = \"pressure\"\n"
+                          "position = [0.2, 0.1]\nradius = 0.02\n";
+  EXPECT_NE(errorOf(bad).find("key 'probe[2].radius': only allowed when type = "
+                              "\"wall_pressure\""),
+            std::string::npos)
+      << errorOf(bad);
+  std::string neg = ok;
+  neg.replace(neg.find("radius = 0.02"), 13, "radius = -1.0");
+  EXPECT_NE(errorOf(neg).find("key 'probe[2].radius': must be >= 0, got -1"), std::string::npos)
+      << errorOf(neg);
 }
 
 }  // namespace

@@ -485,9 +485,11 @@ TEST(CaseFile, OutOfRange) {
                                     "end_time = 1.0\nboundary = \"mdbc\"\nmdbc_slip = \"mirror\"");
   EXPECT_CONTAINS(errorOf(slip), "unknown key 'numerics.mdbc_slip'");
   const std::string probe = appended(kMinimal2D, "[[probe]]\nname = \"a\"\ntype = \"speed\"\n");
-  EXPECT_CONTAINS(errorOf(probe), at(probe, "type = \"speed") +
-                                      "8: error: key 'probe[0].type': must be one of \"pressure\", "
-                                      "\"surface_height\", \"front\", \"velocity\", got \"speed\"");
+  EXPECT_CONTAINS(errorOf(probe),
+                  at(probe, "type = \"speed") +
+                      "8: error: key 'probe[0].type': must be one of \"pressure\", "
+                      "\"surface_height\", \"front\", \"velocity\", \"wall_pressure\", got "
+                      "\"speed\"");
   const std::string vel = appended(kMinimal2D, "[[probe]]\nname = \"u\"\ntype = \"velocity\"\n");
   EXPECT_CONTAINS(errorOf(vel),
                   "missing key 'probe[0].position' (point where the velocity is sampled");
@@ -799,9 +801,10 @@ namespace {
 // the one recommended numerics setup (docs/method.md), unchanged between
 // cases. A case tuned on its own fails here.
 TEST(ShippedCases, ValidationCasesRunTheRecommendedSetup) {
-  const char* cases[] = {
-      "dambreak2d", "dambreak2d_fine", "wetbed2d",        "hydrostatic2d",        "buchner2d",
-      "dambreak3d", "floating_box2d",  "submerged_box2d", "submerged_cylinder2d", "yeh_petroff3d"};
+  const char* cases[] = {"dambreak2d",     "dambreak2d_fine", "wetbed2d",
+                         "hydrostatic2d",  "buchner2d",       "dambreak3d",
+                         "floating_box2d", "submerged_box2d", "submerged_cylinder2d",
+                         "yeh_petroff3d",  "lobovsky3d"};
   for (const char* name : cases) {
     SCOPED_TRACE(name);
     const sph::CaseParams p =

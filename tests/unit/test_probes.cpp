@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <sph/Geometry.hpp>
 #include <sph/Probes.hpp>
 #include <sph/Simulation.hpp>
 
@@ -70,5 +71,47 @@ void velocityOfLinearField() {
 
 TEST(Probes, VelocityOfLinearField2D) { velocityOfLinearField<2>(); }
 TEST(Probes, VelocityOfLinearField3D) { velocityOfLinearField<3>(); }
+
+// The face a wall-pressure probe reads: a tank's inner faces (no lid when
+// open), a block's outer faces, the nearest within reach on the fluid side.
+TEST(WallFaces, FoundOnTheWettedSideOnly) {
+  sph::CaseParams p;
+  p.dimension = 2;
+  sph::WallSpec tank, block;
+  tank.box.max = {1.0, 0.5, 0.0};
+  block.shape = sph::WallSpec::Shape::Block;
+  block.box.min = {0.4, 0.0, 0.0};
+  block.box.max = {0.5, 0.2, 0.0};
+  p.walls = {tank, block};
+  EXPECT_EQ(sph::wallFaces(p).size(), 3u + 4u);  // open top: 3 tank faces
+  const double dp = 0.01;
+  auto at = [&](double x, double y) { return sph::wallFaceAt(p, {x, y, 0.0}, dp); };
+  auto far = at(1.0, 0.2);  // on the far wall's face
+  ASSERT_TRUE(far);
+  EXPECT_EQ(far->wall, 0u);
+  EXPECT_EQ(far->axis, 0);
+  EXPECT_EQ(far->normal, -1.0);  // the fluid is at smaller x
+  EXPECT_NEAR(far->distance({0.99, 0.2, 0.0}), 0.01, 1e-15);
+  EXPECT_TRUE(at(0.995, 0.2));   // within dp in the fluid
+  EXPECT_FALSE(at(0.985, 0.2));  // more than dp off
+  EXPECT_FALSE(at(1.005, 0.2));  // inside the wall
+  auto bed = at(0.2, 0.0);
+  ASSERT_TRUE(bed);
+  EXPECT_EQ(bed->axis, 1);
+  EXPECT_EQ(bed->normal, 1.0);
+  EXPECT_FALSE(at(0.2, 0.5));  // the open top is no face
+  auto side = at(0.5, 0.1);    // the block's right face, fluid at larger x
+  ASSERT_TRUE(side);
+  EXPECT_EQ(side->wall, 1u);
+  EXPECT_EQ(side->normal, 1.0);
+  EXPECT_FALSE(at(0.45, 0.1));  // inside the block
+  auto top = at(0.45, 0.205);   // above the block, within dp
+  ASSERT_TRUE(top);
+  EXPECT_EQ(top->axis, 1);
+  EXPECT_EQ(top->normal, 1.0);
+  EXPECT_FALSE(at(0.6, 0.205));  // beside the block's top face, not over it
+  p.walls[0].open_top = false;
+  EXPECT_TRUE(at(0.2, 0.5));
+}
 
 }  // namespace

@@ -1,9 +1,11 @@
 #pragma once
 /// \file Geometry.hpp
 /// Builds the initial particle set of a case from its boxes.
+#include <optional>
 #include <sph/Eos.hpp>
 #include <sph/Params.hpp>
 #include <sph/Particles.hpp>
+#include <vector>
 
 namespace sph {
 
@@ -23,6 +25,35 @@ Particles<D> buildParticles(const CaseParams& p, const Murnaghan& eos);
 /// its nearest face (used for wall blocks, gates and box bodies).
 template <int D>
 std::array<double, D> ghostInsideBox(const Box& b, const std::array<double, D>& pos);
+
+/// A wetted face of a [[wall]]: the plane x[axis] = plane, the fluid on
+/// the side `normal` (+1 or -1) points to, the face spanning [lo, hi] in
+/// the other axes.
+struct WallFace {
+  std::size_t wall = 0;  ///< index into CaseParams::walls
+  int axis = 0;
+  double normal = 1.0;
+  double plane = 0.0;
+  std::array<double, 3> lo{}, hi{};
+  /// Signed distance of x from the face, positive on the fluid side.
+  double distance(const std::array<double, 3>& x) const { return normal * (x[axis] - plane); }
+  /// Whether x lies within the face's extent in its tangential axes.
+  bool spans(const std::array<double, 3>& x, int dim, double tol) const {
+    for (int d = 0; d < dim; ++d)
+      if (d != axis && (x[d] < lo[d] - tol || x[d] > hi[d] + tol)) return false;
+    return true;
+  }
+};
+
+/// Every wetted face of the case's walls: a tank's inner faces (not its
+/// open top), a block's outer faces.
+std::vector<WallFace> wallFaces(const CaseParams& p);
+
+/// The face a wall-pressure probe at x reads: the nearest face that x lies
+/// on or in front of, within `reach` on the fluid side (and 1e-9 m behind
+/// it), and within its tangential extent; none if there is no such face.
+std::optional<WallFace> wallFaceAt(const CaseParams& p, const std::array<double, 3>& x,
+                                   double reach);
 
 /// The domain used when the case gives none: the bounding box of the
 /// particles grown by 2h on every side and by its own height upward (room

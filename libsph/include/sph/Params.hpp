@@ -95,12 +95,15 @@ struct ProbeSpec {
     Pressure,       ///< SPH-interpolated pressure at `position`
     SurfaceHeight,  ///< free-surface height at horizontal position `position` (x[, y])
     Front,          ///< largest x of connected fluid with height above `min_height`
-    Velocity        ///< SPH-interpolated fluid velocity at `position` (one column per axis)
+    Velocity,       ///< SPH-interpolated fluid velocity at `position` (one column per axis)
+    WallPressure    ///< the normal stress the fluid puts on a wall face at `position`
   };
   std::string name;
   Type type = Type::Pressure;
   std::array<double, 3> position{};
   double min_height = 0.0;  ///< Front: ignore fluid below this height
+  /// WallPressure: radius of the face patch averaged over [m]; 0 = one dp.
+  double radius = 0.0;
 };
 
 struct OutputParams {
