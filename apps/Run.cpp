@@ -191,7 +191,11 @@ void runD(const Case& cs, const RunOptions& opt) {
   const double tEnd = params.numerics.end_time;
   const double fEvery = params.output.frame_interval;
   const double pEvery = params.output.probe_interval;
+  // Frames land on multiples of frame_interval (the steps are shortened to
+  // end there); probes and loads are sampled at the first step past theirs.
+  std::int64_t frameCount = 1;
   double nextFrame = fEvery, nextProbe = pEvery;
+  if (fEvery > 0.0) coupler.setStop(nextFrame);
   frames.write(sim);
   sample();
 
@@ -212,9 +216,10 @@ void runD(const Case& cs, const RunOptions& opt) {
       sample();
       while (pEvery > 0.0 && nextProbe <= sim.time()) nextProbe += pEvery;
     }
-    if (fEvery > 0.0 && sim.time() >= nextFrame && sim.time() < tEnd) {
-      frames.write(sim);
-      while (nextFrame <= sim.time()) nextFrame += fEvery;
+    if (fEvery > 0.0 && sim.time() >= nextFrame) {
+      if (sim.time() < tEnd) frames.write(sim);
+      while (nextFrame <= sim.time()) nextFrame = static_cast<double>(++frameCount) * fEvery;
+      coupler.setStop(nextFrame);
     }
     const auto now = Clock::now();
     const double since = std::chrono::duration<double>(now - lastReport).count();

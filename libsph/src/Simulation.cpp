@@ -295,7 +295,8 @@ template <int D>
 void Simulation<D>::drift(StructureDrift structure) {
   requirePhase(Phase::Kicked, "drift");
   const double dt = dt_;
-  const bool last = dt == params_.numerics.end_time - t_;  // lands on end_time exactly
+  const double stop = nextStop();
+  const bool lands = dt == stop - t_;  // lands on the stop (or end_time) exactly
   const double rho0 = eos_.rho0;
   const BoundaryModel<D>& bm = *impl_->boundary;
   // 3. Drift: x^{n+1} = x^n + dt v^{n+1/2}, rho* = rho^n + dt drho(x^n).
@@ -311,7 +312,7 @@ void Simulation<D>::drift(StructureDrift structure) {
     else if (bm.integratesDensity(pts_, i))
       pts_.rho[i] = std::max(rho0, r);
   }
-  t_ = last ? params_.numerics.end_time : t_ + dt;
+  t_ = lands ? stop : t_ + dt;
   ++nsteps_;
   phase_ = Phase::Drifted;
 }

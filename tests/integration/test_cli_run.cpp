@@ -84,9 +84,10 @@ TEST(Cli, RunWritesFramesCollectionAndProbes) {
     times.push_back(std::stod((*it)[1]));
     files.push_back((*it)[2]);
   }
-  ASSERT_GE(times.size(), 5u);  // first, every 0.01 s, last
-  EXPECT_DOUBLE_EQ(times.front(), 0.0);
-  for (std::size_t k = 1; k < times.size(); ++k) EXPECT_GT(times[k], times[k - 1]);
+  // First, every 0.01 s exactly (the steps land on the frame times), last.
+  ASSERT_EQ(times.size(), 6u);
+  for (std::size_t k = 0; k < times.size(); ++k)
+    EXPECT_NEAR(times[k], 0.01 * static_cast<double>(k), 1e-12) << k;
   EXPECT_EQ(times.back(), 0.05);  // the last step lands on the end time
   EXPECT_FALSE(fs::exists(dir / "out" / "frames" / "tiny_000099.vtp"));
   for (const auto& e : fs::directory_iterator(dir / "out" / "frames"))

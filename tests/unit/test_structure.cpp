@@ -221,4 +221,27 @@ TEST(SimulationPhases, StepIsItsPhasesAndTheOrderIsEnforced) {
   }
 }
 
+TEST(SimulationStops, StepsLandOnStopsAndOnTheEndTime) {
+  auto p = smallCase();
+  p.numerics.end_time = 0.02;
+  sph::Simulation<2> sim(p);
+  int landed = 0;
+  for (int k = 1; k <= 3; ++k) {
+    const double stop = 0.0055 * k;  // not a multiple of any dt
+    sim.setStop(stop);
+    while (sim.time() < stop) {
+      const double limit = sim.dtLimits().dt(), dt = sim.nextDt();
+      // Never longer than the limit, never shorter than half of it.
+      EXPECT_LE(dt, limit);
+      EXPECT_GE(dt, 0.5 * limit);
+      sim.step();
+    }
+    EXPECT_EQ(sim.time(), stop);  // exactly, not the first step past it
+    landed += sim.time() == stop;
+  }
+  EXPECT_EQ(landed, 3);
+  while (sim.time() < p.numerics.end_time) sim.step();
+  EXPECT_EQ(sim.time(), p.numerics.end_time);
+}
+
 }  // namespace

@@ -81,6 +81,8 @@ class Coupler {
   void step();
 
   double time() const { return sim_->time(); }
+  /// A time the steps must land on (sph::Simulation::setStop).
+  void setStop(double t) { sim_->setStop(t); }
   const sph::Simulation<D>& fluid() const { return *sim_; }
   std::size_t structureCount() const { return structures_.size(); }
   const Structure& structure(std::size_t k) const { return *structures_[k]; }

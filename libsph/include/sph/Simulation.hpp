@@ -113,11 +113,19 @@ class Simulation {
   double time() const { return t_; }
   std::int64_t steps() const { return nsteps_; }
   /// The dt the next step will use: the limits' (computed from the current
-  /// rates), shortened so that the step ending a run lands on end_time.
+  /// rates), shortened so that a step lands exactly on the next stop (see
+  /// setStop) and on end_time: a step that would pass it ends on it, and
+  /// one that would leave less than itself before it takes half the time
+  /// left (so no step is shorter than half the limit).
   double nextDt() const {
-    const double dt = limits_.dt(), left = params_.numerics.end_time - t_;
-    return left > 0.0 && dt >= left ? left : dt;
+    const double dt = limits_.dt(), left = nextStop() - t_;
+    if (!(left > 0.0)) return dt;
+    if (dt >= left) return left;
+    return dt > 0.5 * left ? 0.5 * left : dt;
   }
+  /// A time the steps must land on (a frame's time), in addition to
+  /// end_time; one at a time, the next one set after it is reached.
+  void setStop(double t) { stop_ = t; }
   const DtLimits& dtLimits() const { return limits_; }
 
   const Particles<D>& particles() const { return pts_; }
@@ -176,6 +184,11 @@ class Simulation {
   std::size_t penetrations_ = 0;
   double closest_ = std::numeric_limits<double>::infinity(), closestTime_ = 0.0;
   std::array<std::vector<double>, D> fpress_, fvisc_;
+  double nextStop() const {
+    const double end = params_.numerics.end_time;
+    return stop_ > t_ && stop_ < end ? stop_ : end;
+  }
+  double stop_ = 0.0;
   Phase phase_ = Phase::Ready;
   double dt_ = 0.0;  // of the step under way
   std::unique_ptr<Impl> impl_;
