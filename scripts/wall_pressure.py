@@ -80,15 +80,19 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("case", choices=["buchner", "lobovsky"])
     ap.add_argument("runs", nargs="+")
+    ap.add_argument("--plot", metavar="PNG",
+                    help="also plot each sensor's p/(rho g H) against T with the experiment")
     a = ap.parse_args()
     ref = reference(a.case)
     names = [os.path.basename(os.path.normpath(r)) for r in a.runs]
     cols = list(ref)
     if a.case == "buchner":
         cols = ["p_wall", "p"]
+    plotted = []
     for col in cols:
         exp = ref.get(col, ref.get("p_wall"))
         sims = [run_series(r, col) for r in a.runs]
+        plotted.append((col, exp, sims))
         print(f"== {col}" + ("  (pressure probe dp in front of the wall)" if col == "p" else ""))
         print("T            experiment " + " ".join(f"{n:>12s}" for n in names))
         for k in range(4, 15):
@@ -104,6 +108,29 @@ def main():
         print(f"sustained      {em:8.3f}   "
               + " ".join(f"{mean(s, *SUSTAINED):8.3f} ({rel(mean(s, *SUSTAINED), em)})"
                          for s in sims))
+    if a.plot:
+        plot(a.plot, a.case, plotted, names)
+
+
+def plot(path, case, plotted, names):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(len(plotted), 1, figsize=(7, 2.6 * len(plotted)), sharex=True,
+                             squeeze=False)
+    for ax, (col, exp, sims) in zip(axes[:, 0], plotted):
+        ax.plot(*zip(*exp), "k.-", lw=0.8, ms=3, label="experiment")
+        for name, s in zip(names, sims):
+            ax.plot(*zip(*s), lw=0.7, label=name)
+        ax.axvspan(*SUSTAINED, color="0.9", zorder=0)
+        ax.set_ylabel(f"{col}: p/(ρgH)")
+        ax.set_xlim(1.5, 7.5)
+        ax.legend(fontsize=7, loc="upper right")
+    axes[-1, 0].set_xlabel("T = t sqrt(g/H)")
+    fig.suptitle(f"{case}: wall pressure (shaded: the sustained window)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    print(f"wrote {path}")
 
 
 if __name__ == "__main__":
