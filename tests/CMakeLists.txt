@@ -13,6 +13,7 @@ add_executable(sph_unit_tests
   unit/test_mdbc.cpp
   unit/test_momentum.cpp
   unit/test_casefile.cpp
+  unit/test_casefile_errors.cpp
   unit/test_case_schema.cpp
   unit/test_simulation.cpp
   unit/test_pair_terms.cpp)
