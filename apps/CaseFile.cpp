@@ -282,7 +282,7 @@ void Reader::readProbes(const Table& top, sph::CaseParams& p) const {
 }
 
 std::size_t Reader::dofIndex(const Table& t, std::string_view key, const toml::node& n) const {
-  static constexpr std::array<std::string_view, 6> names{"x", "y", "z", "rx", "ry", "rz"};
+  const auto& names = schema::kDofNames;
   const auto* s = n.as_string();
   if (s == nullptr) wrongType(n, t.keyOf(key), "a string");
   for (std::size_t k = 0; k < names.size(); ++k) {

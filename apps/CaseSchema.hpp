@@ -7,6 +7,7 @@
 /// it (`sphfsi-case-doc`), and a test fails when the checked-in page
 /// differs. The ranges of the fluid's parameters are sph::paramRanges()'s,
 /// the library's one table of them.
+#include <array>
 #include <optional>
 #include <sph/Params.hpp>
 #include <string>
@@ -53,6 +54,10 @@ struct Section {
   std::vector<Key> keys;
   std::string_view notes;  ///< Markdown after the key table
 };
+
+/// A rigid body's degrees of freedom as the case file names them, in the
+/// order of fsi::Dof's index: translations x, y, z, rotations about them.
+inline constexpr std::array<std::string_view, 6> kDofNames{"x", "y", "z", "rx", "ry", "rz"};
 
 /// Every section, in the page's order; the top-level keys are the names of
 /// the sections without a dot.

@@ -81,10 +81,12 @@ Vec3 centreOf(const BodySpec& b) {
   return c;
 }
 
+}  // namespace
+
 /// Rigid-body parameters from the shape (2D: per metre of depth, moving in
 /// the x-y plane).
 template <int D>
-RigidBodyParams bodyParamsOf(const BodySpec& b, const sph::CaseParams& fluid) {
+RigidBodyParams rigidBodyParams(const BodySpec& b, const sph::CaseParams& fluid) {
   const std::string who = "body '" + b.name + "'";
   RigidBodyParams p;
   p.name = b.name;
@@ -120,13 +122,6 @@ RigidBodyParams bodyParamsOf(const BodySpec& b, const sph::CaseParams& fluid) {
   else
     for (int k = 0; k < 9; ++k) p.inertia[k] = p.mass * unitInertia[k];
   return p;
-}
-
-}  // namespace
-
-template <int D>
-RigidBodyParams rigidBodyParams(const BodySpec& b, const sph::CaseParams& fluid) {
-  return bodyParamsOf<D>(b, fluid);
 }
 
 template <int D>
@@ -175,7 +170,7 @@ BodyPoints bodyPoints(const BodySpec& b, double dp) {
 template <int D>
 std::unique_ptr<Structure> makeRigidStructure(const BodySpec& b, const sph::CaseParams& fluid) {
   BodyPoints pts = bodyPoints<D>(b, fluid.numerics.spacing);
-  return std::make_unique<RigidStructure>(bodyParamsOf<D>(b, fluid), std::move(pts.position),
+  return std::make_unique<RigidStructure>(rigidBodyParams<D>(b, fluid), std::move(pts.position),
                                           std::move(pts.ghost));
 }
 

@@ -127,9 +127,7 @@ double wallPressure(const Simulation<D>& sim, const ProbeSpec& pr) {
       if (s > -dp && face->spans(xb, D, 0.0)) ++firstLayer;
       const double pb = prho2(b);
       double f = 0.0;  // the normal component of the force on b
-      std::array<double, D> pos;
-      for (int d = 0; d < D; ++d) pos[d] = xb[d];
-      sim.grid().forEachCandidate(pos, 2.0 * h, [&](std::uint32_t j) {
+      sim.grid().forEachCandidate(positionOf<D>(P, b), 2.0 * h, [&](std::uint32_t j) {
         if (!P.isFluid(j)) return;
         double dx[D], r2 = 0.0;
         for (int d = 0; d < D; ++d) {
