@@ -17,6 +17,8 @@ find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# Eigen (libeigen3-dev) for the finite elements' small dense algebra.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # PETSc (Debian's libpetsc-real-dev, 3.18) ships a pkg-config file; its
 # headers include mpi.h, so MPI comes along.
 find_package(PkgConfig REQUIRED)
