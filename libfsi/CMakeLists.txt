@@ -9,7 +9,8 @@ add_library(fsi
   src/io/LoadsH5.cpp
   src/solid/Element.cpp
   src/solid/SolidMesh.cpp
-  src/solid/ElasticSolid.cpp)
+  src/solid/ElasticSolid.cpp
+  src/ElasticStructure.cpp)
 add_library(fsi::fsi ALIAS fsi)
 target_include_directories(fsi PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(fsi PUBLIC sph::sph PRIVATE sphfsi_options PkgConfig::PETSc PkgConfig::HDF5 MPI::MPI_CXX Eigen3::Eigen)

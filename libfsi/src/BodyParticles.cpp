@@ -190,6 +190,11 @@ sph::Particles<D> particlesWithBodies(const sph::CaseParams& fluid,
     for (int d = 0; d < D; ++d) x[d] = all.x[d][i];
     bool covered = false;
     for (const auto& b : bodies) covered = covered || (all.isFluid(i) && insideShape<D>(b, x, 0.0));
+    if (all.isFluid(i) && !covered) {
+      Vec3 x3{};
+      for (int d = 0; d < D; ++d) x3[d] = x[d];
+      for (const auto& s : structures) covered = covered || s->covers(x3);
+    }
     std::array<double, D> ghost;
     for (int d = 0; d < D; ++d) ghost[d] = all.ghost[d][i];
     if (!covered)

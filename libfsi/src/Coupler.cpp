@@ -17,9 +17,16 @@ struct ScopeTimer {
 }  // namespace
 
 template <int D>
-Coupler<D>::Coupler(const sph::CaseParams& fluid, std::vector<BodySpec> bodies)
+Coupler<D>::Coupler(const sph::CaseParams& fluid, std::vector<BodySpec> bodies,
+                    std::vector<SolidSpec> solids)
     : specs_(std::move(bodies)) {
   for (const BodySpec& b : specs_) structures_.push_back(makeRigidStructure<D>(b, fluid));
+  for (const SolidSpec& s : solids) {
+    if (s.solid.mesh.dim != D)
+      throw Error("solid '" + s.solid.name + "': its mesh is " + std::to_string(s.solid.mesh.dim) +
+                  "D in a " + std::to_string(D) + "D case");
+    structures_.push_back(std::make_unique<ElasticStructure>(s, fluid.numerics.spacing));
+  }
   sph::Particles<D> P = particlesWithBodies<D>(fluid, specs_, structures_);
   // Ids are 0..N-1 in push order: the structure particles come last, each
   // structure's in its point order.
@@ -42,6 +49,11 @@ Coupler<D>::~Coupler() = default;
 template <int D>
 const RigidBody& Coupler<D>::body(std::size_t k) const {
   return dynamic_cast<const RigidStructure&>(*structures_.at(k)).body();
+}
+
+template <int D>
+const ElasticStructure& Coupler<D>::solid(std::size_t k) const {
+  return dynamic_cast<const ElasticStructure&>(*structures_.at(specs_.size() + k));
 }
 
 // The coupled algorithm: explicit, staggered, the structure advancing with

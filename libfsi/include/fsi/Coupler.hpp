@@ -13,6 +13,7 @@
 /// Usage: Coupler<2> c(fluidCase, bodies); while (c.time() < tEnd) c.step();
 #include <array>
 #include <fsi/BodyParticles.hpp>
+#include <fsi/ElasticStructure.hpp>
 #include <fsi/RigidBody.hpp>
 #include <fsi/RigidStructure.hpp>
 #include <fsi/Structure.hpp>
@@ -71,8 +72,10 @@ class LoadsAverage {
 template <int D>
 class Coupler {
  public:
-  /// The case's fluid with the given bodies as rigid structures.
-  Coupler(const sph::CaseParams& fluid, std::vector<BodySpec> bodies);
+  /// The case's fluid with the given bodies as rigid structures and the
+  /// given solids as elastic ones (structures bodyCount() .. after).
+  Coupler(const sph::CaseParams& fluid, std::vector<BodySpec> bodies,
+          std::vector<SolidSpec> solids = {});
   ~Coupler();
   Coupler(const Coupler&) = delete;
   Coupler& operator=(const Coupler&) = delete;
@@ -90,6 +93,9 @@ class Coupler {
   std::size_t bodyCount() const { return specs_.size(); }
   const RigidBody& body(std::size_t k) const;
   const BodySpec& spec(std::size_t k) const { return specs_[k]; }
+  /// The elastic solids, structures bodyCount() + k.
+  std::size_t solidCount() const { return structures_.size() - specs_.size(); }
+  const ElasticStructure& solid(std::size_t k) const;
   /// Resultant loads from the last rate evaluation (the ones the next
   /// advance uses), moments about the structure's loadReference().
   const BodyLoads& loads(std::size_t k) const { return loads_[k]; }

@@ -1,8 +1,8 @@
 #pragma once
 /// \file Structure.hpp
 /// What the coupler needs of a structure, whatever solves it: a rigid body
-/// on PETSc (RigidStructure) now, an elastic solid or an external
-/// structural code next.
+/// on PETSc (RigidStructure), an elastic solid (ElasticStructure), an
+/// external structural code next.
 ///
 /// A structure meets the fluid at its interface points: the boundary
 /// particles the fluid sees (kind Structure), one per point, at the
@@ -72,6 +72,13 @@ class Structure {
   /// The point the coupler reports resultant moments about (a rigid body:
   /// its centre of mass) at time().
   virtual Vec3 loadReference() const = 0;
+  /// Whether the structure occupies reference point x at time 0 (the
+  /// fluid's particles there are not created). Structures whose shape the
+  /// case gives otherwise (rigid bodies) answer false.
+  virtual bool covers(const Vec3& x) const {
+    (void)x;
+    return false;
+  }
 
   /// The structure's whole state (time included) as numbers: restoreState()
   /// of a saved state puts the structure back exactly, so that a step can
