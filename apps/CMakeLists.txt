@@ -1,5 +1,6 @@
 # The case-file reader is a library of its own so that the tests can use it.
-add_library(sphfsi_case STATIC CaseFile.cpp CaseSchema.cpp CaseSchemaDoc.cpp TomlReader.cpp)
+add_library(sphfsi_case STATIC CaseFile.cpp CaseSchema.cpp CaseSchemaDoc.cpp SolidSection.cpp
+  TomlReader.cpp)
 target_include_directories(sphfsi_case PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphfsi_case
   PUBLIC sph_headers fsi::fsi

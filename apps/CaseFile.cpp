@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "SolidSection.hpp"
 #include "TomlReader.hpp"
 
 #if !TOML_EXCEPTIONS
@@ -389,6 +390,9 @@ Case Reader::read(const toml::table& top_table) {
   readOutput(top, p.output);
   readProbes(top, p);
   readBodies(top, c);
+  std::vector<std::string> names;
+  for (const fsi::BodySpec& b : c.bodies) names.push_back(b.name);
+  c.solids = readSolids(top, file_, dim_, p, names);
   readPetsc(top, c);
   checkGeometry(top, c);
   return c;

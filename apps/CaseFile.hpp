@@ -11,10 +11,12 @@ class CaseError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-/// A whole case: the fluid, the rigid bodies ([[body]]) and PETSc options ([petsc]).
+/// A whole case: the fluid, the rigid bodies ([[body]]), the elastic solids
+/// ([[solid]]) and PETSc options ([petsc]).
 struct Case {
   sph::CaseParams fluid;
   std::vector<fsi::BodySpec> bodies;
+  std::vector<fsi::SolidSpec> solids;
   std::string petsc_options;
 };
 /// Reads and validates a case file; throws CaseError (also if the file cannot be opened).

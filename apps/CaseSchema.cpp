@@ -500,6 +500,195 @@ Each body writes, during the run:
                    {"phase", T::Number, "0", "rad", "φ", kAny},
                },
                "u(t) − u0 = V t + A (sin(2π f t + φ) − sin φ)."});
+  s.push_back(
+      {"solid",
+       true,
+       "zero or more",
+       "elastic solids (finite elements on PETSc), two-way coupled",
+       {
+           {"name",
+            T::String,
+            "",
+            "",
+            "`[A-Za-z0-9_]+`, unique among bodies and solids; names its outputs and its PETSc "
+            "options prefix `<name>_`",
+            kAny,
+            {},
+            true},
+           {"mesh", T::String, "", "",
+            "a Gmsh `.msh` file (path relative to the case file), triangles in 2D, tetrahedra "
+            "in 3D, read through PETSc DMPlex; its physical groups of dimension `dimension` − 1 "
+            "are the boundary groups, by name. Or give `shape`"},
+           {"shape",
+            T::Choice,
+            "",
+            "",
+            "a generated mesh instead of `mesh`: `\"plate\"` (2D rectangle) or `\"box\"` (3D), "
+            "from `min` to `max` in `elements` elements; its boundary groups are `xmin`, `xmax`, "
+            "`ymin`, `ymax` (and `zmin`, `zmax` in 3D)",
+            kAny,
+            {"plate", "box"}},
+           {"min",
+            T::Vector,
+            "",
+            "m",
+            "generated mesh: lower corner",
+            kAny,
+            {},
+            false,
+            "`dimension`"},
+           {"max",
+            T::Vector,
+            "",
+            "m",
+            "generated mesh: upper corner",
+            kAny,
+            {},
+            false,
+            "`dimension`"},
+           {"elements",
+            T::Vector,
+            "",
+            "",
+            "generated mesh: elements along each axis (integers)",
+            kAny,
+            {},
+            false,
+            "`dimension`"},
+           {"order",
+            T::Integer,
+            "2",
+            "",
+            "element order: 2 (Quad9/Hex27 generated, Tri6/Tet10 from Gmsh) is free of bending "
+            "locking; 1 (Quad4/Hex8, Tri3/Tet4) locks in bending and is for tests",
+            {1.0, 2.0}},
+           {"material",
+            T::Choice,
+            "neo_hookean",
+            "",
+            "`\"neo_hookean\"` (compressible), `\"st_venant_kirchhoff\"`, or `\"linear\"` "
+            "(small strain)",
+            kAny,
+            {"neo_hookean", "st_venant_kirchhoff", "linear"}},
+           {"youngs_modulus", T::Number, "", "Pa", "E", kPositive, {}, true},
+           {"poisson_ratio",
+            T::Number,
+            "",
+            "",
+            "ν, in [0, 0.5)",
+            {0.0, 0.5, false, true},
+            {},
+            true},
+           {"density", T::Number, "", "kg/m³", "ρs, reference configuration", kPositive, {}, true},
+           {"rayleigh_mass", T::Number, "0", "1/s", "α of the damping C = α M + β K0",
+            kNonNegative},
+           {"rayleigh_stiffness", T::Number, "0", "s", "β of the damping", kNonNegative},
+           {"spectral_radius",
+            T::Number,
+            "0.8",
+            "",
+            "generalized-α's ρ∞: 1 keeps every mode, 0 damps the unresolved ones fastest",
+            {0.0, 1.0}},
+           {"clamped", T::Strings, "", "", "boundary groups held fixed"},
+           {"wetted",
+            T::Strings,
+            "",
+            "",
+            "boundary groups the fluid may touch: the interface particles fill the solid within "
+            "`layers` dp of them",
+            kAny,
+            {},
+            true},
+           {"layers",
+            T::Integer,
+            "3",
+            "",
+            "interface particle layers under the wetted groups",
+            {1.0, 10.0}},
+           {"coupling",
+            T::Choice,
+            "explicit",
+            "",
+            "`\"explicit\"` (staggered, one structure solve per fluid step), or implicit "
+            "sub-iterations of each step relaxed by `\"aitken\"` or `\"iqn_ils\"` (quasi-Newton "
+            "with reuse); for light structures",
+            kAny,
+            {"explicit", "aitken", "iqn_ils"}},
+           {"coupling_tolerance", T::Number, "1e-4", "",
+            "implicit: the step is converged when the interface motion's residual is below this "
+            "fraction of the interface's displacement",
+            kPositive},
+           {"coupling_iterations",
+            T::Integer,
+            "20",
+            "",
+            "implicit: the most sub-iterations per step",
+            {1.0, 200.0}},
+           {"prescribed", T::Tables, "", "",
+            "groups with an imposed displacement: "
+            "[`[[solid.prescribed]]`](#solidprescribed-zero-or-more-per-solid)"},
+           {"probe", T::Tables, "", "",
+            "points whose motion is written: "
+            "[`[[solid.probe]]`](#solidprobe-zero-or-more-per-solid)"},
+       },
+       R"(The solid is total Lagrangian and geometrically nonlinear, 2D plane strain
+(per metre of depth) or 3D, integrated by PETSc TS `alpha2` (generalized-α)
+with Newton (SNES) and a direct LU solve; every solver option can be
+changed under the prefix `<name>_`, e.g. `-gate_ts_alpha_radius 0.5`
+([method](method.md#elastic-solids)). Fluid sites inside the solid are not
+created. Its interface particles move with the elements (consistent map)
+and their fluid forces reach the nodes through the same shape functions
+(conservative map: total force and moment kept exactly).
+
+Each solid writes, during the run:
+
+- `loads/<name>.csv` and `.h5`: the fluid's total force and moment on the
+  solid, as for a `[[body]]`, the moment about the centroid of its nodes in
+  the reference configuration.
+- `solids/<name>_probes.csv`: `t`, then for each probe `<probe>_ux, _uy,
+  _uz` (displacement [m]) and `<probe>_vx, _vy, _vz` (velocity [m/s]).
+- `frames/<case>_<name>_NNNNNN.vtu`, listed in the run's `.pvd` as part 1,
+  2, ... beside the particles (part 0): the deformed mesh with
+  `displacement`, `velocity`, `green_lagrange_strain`, `cauchy_stress` and
+  `von_mises`.)"});
+  s.push_back(
+      {"solid.prescribed",
+       true,
+       "zero or more per solid",
+       "",
+       {
+           {"group", T::String, "", "", "the boundary group", kAny, {}, true},
+           {"displacement",
+            T::Vector,
+            "",
+            "m",
+            "u imposed at the end of the ramp",
+            kAny,
+            {},
+            true,
+            "`dimension`"},
+           {"ramp_time", T::Number, "0", "s",
+            "u rises as (1 − cos(π t / T)) / 2 over T; 0: imposed from the start", kNonNegative},
+       },
+       ""});
+  s.push_back(
+      {"solid.probe",
+       true,
+       "zero or more per solid",
+       "",
+       {
+           {"name", T::String, "", "", "`[A-Za-z0-9_]+`, unique in the solid", kAny, {}, true},
+           {"position",
+            T::Vector,
+            "",
+            "m",
+            "reference position, inside the mesh",
+            kAny,
+            {},
+            true,
+            "`dimension`"},
+       },
+       ""});
   s.push_back({"petsc",
                false,
                "",

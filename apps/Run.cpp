@@ -10,6 +10,7 @@
 #include <fsi/Coupler.hpp>
 #include <fsi/Error.hpp>
 #include <fsi/LoadsH5.hpp>
+#include <fsi/SolidFrames.hpp>
 #include <memory>
 #include <sph/Error.hpp>
 #include <sph/Probes.hpp>
@@ -93,7 +94,7 @@ template <int D>
 class BodyOutput {
  public:
   BodyOutput(const fsi::Coupler<D>& c, const std::filesystem::path& dir) : c_(c) {
-    if (c.bodyCount() == 0) return;
+    if (c.structureCount() == 0) return;
     std::filesystem::create_directories(dir / "loads");
     std::vector<std::string> cols;
     for (const char* suffix : {"", "_pressure", "_viscous"})
@@ -101,15 +102,16 @@ class BodyOutput {
         cols.push_back(std::string(q) + suffix);
     const std::vector<std::string> motion{"x",  "y",  "z",  "qw", "qx", "qy", "qz",
                                           "vx", "vy", "vz", "wx", "wy", "wz"};
-    for (std::size_t k = 0; k < c.bodyCount(); ++k) {
-      const std::string& name = c.spec(k).name;
+    for (std::size_t k = 0; k < c.structureCount(); ++k) {
+      const std::string& name = c.structure(k).name();
       loads_.push_back(std::make_unique<sph::io::CsvWriter>(dir / "loads" / (name + ".csv"), cols));
       h5_.push_back(
           std::make_unique<fsi::LoadsH5>((dir / "loads" / (name + ".h5")).string(), cols));
-      motion_.push_back(
-          std::make_unique<sph::io::CsvWriter>(dir / "loads" / (name + "_motion.csv"), motion));
+      if (k < c.bodyCount())
+        motion_.push_back(
+            std::make_unique<sph::io::CsvWriter>(dir / "loads" / (name + "_motion.csv"), motion));
     }
-    average_.resize(c.bodyCount());
+    average_.resize(c.structureCount());
   }
   /// After each coupled step of length dt.
   void accumulate(double dt) {
@@ -128,6 +130,7 @@ class BodyOutput {
         row.insert(row.end(), v->begin(), v->end());
       loads_[k]->row(t, row);
       h5_[k]->append(t, row);
+      if (k >= c_.bodyCount()) continue;
       const fsi::RigidBody& b = c_.body(k);
       std::vector<double> m;
       for (double x : b.position()) m.push_back(x);
@@ -145,13 +148,86 @@ class BodyOutput {
   std::vector<fsi::LoadsAverage> average_;
 };
 
+/// Per elastic solid: solids/<name>_probes.csv (each probe's displacement
+/// and velocity at the sample time) and a .vtu frame beside each particle
+/// frame, listed in the .pvd as part 1 + k.
+template <int D>
+class SolidOutput {
+ public:
+  SolidOutput(const fsi::Coupler<D>& c, const std::filesystem::path& dir) : c_(c) {
+    for (std::size_t k = 0; k < c.solidCount(); ++k) {
+      const fsi::ElasticStructure& s = c.solid(k);
+      std::vector<std::string> cols;
+      for (const fsi::SolidProbe& p : s.spec().probes)
+        for (const char* q : {"ux", "uy", "uz", "vx", "vy", "vz"}) cols.push_back(p.name + "_" + q);
+      if (cols.empty()) {
+        probes_.push_back(nullptr);
+        continue;
+      }
+      std::filesystem::create_directories(dir / "solids");
+      probes_.push_back(
+          std::make_unique<sph::io::CsvWriter>(dir / "solids" / (s.name() + "_probes.csv"), cols));
+    }
+  }
+  void sample() {
+    for (std::size_t k = 0; k < probes_.size(); ++k) {
+      if (!probes_[k]) continue;
+      const fsi::ElasticStructure& s = c_.solid(k);
+      std::vector<double> row;
+      for (std::size_t j = 0; j < s.spec().probes.size(); ++j) {
+        fsi::Vec3 u, v;
+        s.probe(j, u, v);
+        row.insert(row.end(), u.begin(), u.end());
+        row.insert(row.end(), v.begin(), v.end());
+      }
+      probes_[k]->row(c_.time(), row);
+    }
+  }
+  /// After frames.write(): the solids' frames of the same time.
+  void frame(sph::io::FrameWriter& frames) {
+    for (std::size_t k = 0; k < c_.solidCount(); ++k) {
+      const fsi::ElasticStructure& s = c_.solid(k);
+      const std::string rel =
+          fmt::format("frames/{}_{}_{:06d}.vtu", frames.base(), s.name(), frames.frames() - 1);
+      fsi::writeSolidFrame(s.solid(), frames.dir() / rel);
+      frames.addDataset(c_.time(), static_cast<int>(k + 1), rel);
+    }
+  }
+
+ private:
+  const fsi::Coupler<D>& c_;
+  std::vector<std::unique_ptr<sph::io::CsvWriter>> probes_;
+};
+
+const char* materialName(fsi::MaterialParams::Model m) {
+  switch (m) {
+    case fsi::MaterialParams::Model::NeoHookean:
+      return "neo-Hookean";
+    case fsi::MaterialParams::Model::StVenantKirchhoff:
+      return "St Venant-Kirchhoff";
+    default:
+      return "linear elastic";
+  }
+}
+
+const char* couplingName(fsi::SolidSpec::Coupling c) {
+  switch (c) {
+    case fsi::SolidSpec::Coupling::Aitken:
+      return "implicit, Aitken relaxation";
+    case fsi::SolidSpec::Coupling::IqnIls:
+      return "implicit, IQN-ILS";
+    default:
+      return "explicit staggered";
+  }
+}
+
 template <int D>
 void runD(const Case& cs, const RunOptions& opt) {
   const sph::CaseParams& params = cs.fluid;
   // Everything that can fail on the input happens before anything is written.
   if (!cs.petsc_options.empty() || !opt.petsc_options.empty())
     fsi::insertOptions(cs.petsc_options + " " + opt.petsc_options);
-  fsi::Coupler<D> coupler(params, cs.bodies);
+  fsi::Coupler<D> coupler(params, cs.bodies, cs.solids);
   const sph::Simulation<D>& sim = coupler.fluid();
   report(sim);
   for (std::size_t k = 0; k < coupler.bodyCount(); ++k) {
@@ -160,6 +236,18 @@ void runD(const Case& cs, const RunOptions& opt) {
         "body      '{}': {} particles, mass {:.6g} kg{}, centre of mass ({:g}, {:g}, {:g}) m\n",
         b.name, coupler.structureParticles(k), b.mass, D == 2 ? "/m" : "", b.position[0],
         b.position[1], b.position[2]);
+  }
+  for (std::size_t k = 0; k < coupler.solidCount(); ++k) {
+    const fsi::ElasticStructure& s = coupler.solid(k);
+    const fsi::SolidParams& p = s.solid().params();
+    fmt::print(
+        "solid     '{}': {} {} elements, {} nodes, {} DOFs; {} E = {:g} Pa, nu = {:g}, rho = {:g} "
+        "kg/m^3; {} interface particles; {} coupling; PETSc prefix {}\n",
+        s.name(), p.mesh.elementCount(), fsi::elementName(p.mesh.type), p.mesh.nodes.size(),
+        s.solid().dofs(), materialName(p.material.model), p.material.youngs_modulus,
+        p.material.poisson_ratio, p.material.density,
+        coupler.structureParticles(coupler.bodyCount() + k), couplingName(s.spec().coupling),
+        s.solid().params().options_prefix);
   }
   std::fflush(stdout);
   const double mass0 = sim.diagnostics().fluid_mass;
@@ -176,10 +264,16 @@ void runD(const Case& cs, const RunOptions& opt) {
                             {"dt", "kinetic_energy", "fluid_mass", "max_speed", "lost_fluid",
                              "lost_boundary", "boundary_gap", "penetrations"});
   BodyOutput<D> bodies(coupler, opt.output);
+  SolidOutput<D> solids(coupler, opt.output);
+  auto writeFrame = [&]() {
+    frames.write(sim);
+    solids.frame(frames);
+  };
   double lastSample = -1.0;
   auto sample = [&]() {
     lastSample = sim.time();
     bodies.sample();
+    solids.sample();
     if (probes) probes->row(sim.time(), sph::evaluateProbes(sim));
     const auto dg = sim.diagnostics();
     energy.row(sim.time(),
@@ -196,13 +290,16 @@ void runD(const Case& cs, const RunOptions& opt) {
   std::int64_t frameCount = 1;
   double nextFrame = fEvery, nextProbe = pEvery;
   if (fEvery > 0.0) coupler.setStop(nextFrame);
-  frames.write(sim);
+  writeFrame();
   sample();
 
   const auto start = Clock::now();
   auto lastReport = start;
   std::int64_t lastSteps = 0;
   const std::size_t n = sim.particles().size();
+  const bool implicit = coupler.scheme() != fsi::SolidSpec::Coupling::Explicit;
+  std::int64_t iterationSum = 0, unconverged = 0, intervalIterations = 0, intervalSteps = 0;
+  int iterationMax = 0;
   while (sim.time() < tEnd) {
     const double dt = sim.nextDt();
     if (!(dt > 0.0) || !std::isfinite(dt) || dt < 1e-12 * tEnd)
@@ -212,12 +309,17 @@ void runD(const Case& cs, const RunOptions& opt) {
           sim.time(), dt));
     coupler.step();
     bodies.accumulate(dt);
+    iterationSum += coupler.iterations();
+    intervalIterations += coupler.iterations();
+    ++intervalSteps;
+    iterationMax = std::max(iterationMax, coupler.iterations());
+    if (!coupler.converged()) ++unconverged;
     if (pEvery == 0.0 || sim.time() >= nextProbe) {
       sample();
       while (pEvery > 0.0 && nextProbe <= sim.time()) nextProbe += pEvery;
     }
     if (fEvery > 0.0 && sim.time() >= nextFrame) {
-      if (sim.time() < tEnd) frames.write(sim);
+      if (sim.time() < tEnd) writeFrame();
       while (nextFrame <= sim.time()) nextFrame = static_cast<double>(++frameCount) * fEvery;
       coupler.setStop(nextFrame);
     }
@@ -229,6 +331,11 @@ void runD(const Case& cs, const RunOptions& opt) {
       const double eta = elapsed * (tEnd - sim.time()) / std::max(sim.time(), 1e-300);
       const auto dg = sim.diagnostics();
       std::string notes;
+      if (implicit)
+        notes += fmt::format("  {:.1f} coupling iterations/step",
+                             static_cast<double>(intervalIterations) /
+                                 static_cast<double>(std::max<std::int64_t>(intervalSteps, 1)));
+      intervalIterations = intervalSteps = 0;
       if (dg.lost_fluid)
         notes += fmt::format("  ({} fluid particles lost through the domain)", dg.lost_fluid);
       if (dg.penetrations)
@@ -243,7 +350,7 @@ void runD(const Case& cs, const RunOptions& opt) {
     }
   }
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-  frames.write(sim);
+  writeFrame();
   if (sim.time() > lastSample) sample();  // the end state, unless just written
   const auto dg = sim.diagnostics();
   fmt::print(
@@ -252,11 +359,18 @@ void runD(const Case& cs, const RunOptions& opt) {
       sim.time(), sim.steps(), wall,
       static_cast<double>(n) * static_cast<double>(sim.steps()) / wall,
       1e6 * wall / (static_cast<double>(n) * static_cast<double>(sim.steps())));
-  if (coupler.bodyCount() > 0)
+  if (coupler.structureCount() > 0)
     fmt::print(
-        "coupling  {:.2f} s of the run's {:.2f} s ({:.2f} %): load sums, body advance, "
+        "coupling  {:.2f} s of the run's {:.2f} s ({:.2f} %): load sums, structure advance, "
         "structure particle motion\n",
         coupler.couplingSeconds(), wall, 100.0 * coupler.couplingSeconds() / wall);
+  if (implicit)
+    fmt::print(
+        "coupling  implicit: {:.2f} sub-iterations per step on average, at most {}; {} steps of {} "
+        "stopped at the cap before the tolerance\n",
+        static_cast<double>(iterationSum) /
+            static_cast<double>(std::max<std::int64_t>(sim.steps(), 1)),
+        iterationMax, unconverged, sim.steps());
   fmt::print("fluid     mass {:.9g} kg (change {:.3g}), {} particles lost through the domain\n",
              dg.fluid_mass, dg.fluid_mass - mass0, dg.lost_fluid);
   if (dg.lost_boundary)

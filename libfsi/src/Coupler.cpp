@@ -1,5 +1,7 @@
+#include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <fsi/Coupler.hpp>
 #include <fsi/Error.hpp>
 
@@ -15,6 +17,67 @@ struct ScopeTimer {
   }
 };
 }  // namespace
+
+/// IQN-ILS (Degroote, Bathe & Vierendeels 2009): the interface motion's
+/// fixed point x = S(F(x)) solved by a least-squares quasi-Newton update
+/// built from the differences of residuals (V) and of structure outputs
+/// (W) of this step's iterations and, reused, of the last `reuse` steps'.
+template <int D>
+struct Coupler<D>::Relaxation {
+  static constexpr std::size_t kReuse = 8;  ///< steps whose columns are kept
+  std::deque<std::pair<std::vector<std::vector<double>>, std::vector<std::vector<double>>>> past;
+  std::vector<std::vector<double>> V, W;  ///< this step's columns
+  std::vector<double> rPrev, xtPrev;
+
+  void beginStep() {
+    V.clear();
+    W.clear();
+    rPrev.clear();
+    xtPrev.clear();
+  }
+  void endStep() {
+    if (V.empty()) return;
+    past.emplace_front(V, W);
+    while (past.size() > kReuse) past.pop_back();
+  }
+  /// The next iterate from x (this iterate), xt = S(F(x)) and r = xt - x;
+  /// false when there are no columns yet (the caller relaxes instead).
+  bool update(const std::vector<double>& xt, const std::vector<double>& r,
+              std::vector<double>& next) {
+    if (!rPrev.empty()) {
+      std::vector<double> dr(r.size()), dx(r.size());
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        dr[i] = r[i] - rPrev[i];
+        dx[i] = xt[i] - xtPrev[i];
+      }
+      V.insert(V.begin(), dr);
+      W.insert(W.begin(), dx);
+    }
+    rPrev = r;
+    xtPrev = xt;
+    std::vector<const std::vector<double>*> v, w;
+    for (std::size_t k = 0; k < V.size(); ++k) v.push_back(&V[k]), w.push_back(&W[k]);
+    for (const auto& [pv, pw] : past)
+      for (std::size_t k = 0; k < pv.size(); ++k) v.push_back(&pv[k]), w.push_back(&pw[k]);
+    if (v.empty()) return false;
+    const auto n = static_cast<Eigen::Index>(r.size());
+    const auto m = static_cast<Eigen::Index>(std::min<std::size_t>(v.size(), r.size()));
+    Eigen::MatrixXd A(n, m);
+    for (Eigen::Index k = 0; k < m; ++k)
+      A.col(k) = Eigen::Map<const Eigen::VectorXd>(v[static_cast<std::size_t>(k)]->data(), n);
+    const Eigen::Map<const Eigen::VectorXd> rv(r.data(), n);
+    // Least squares min |V c + r| by QR with column pivoting; columns
+    // (nearly) dependent on the others are dropped by its threshold.
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+    qr.setThreshold(1e-10);
+    const Eigen::VectorXd c = qr.solve(-rv);
+    next = xt;
+    for (Eigen::Index k = 0; k < m; ++k)
+      for (std::size_t i = 0; i < next.size(); ++i)
+        next[i] += c[k] * (*w[static_cast<std::size_t>(k)])[i];
+    return true;
+  }
+};
 
 template <int D>
 Coupler<D>::Coupler(const sph::CaseParams& fluid, std::vector<BodySpec> bodies,
@@ -40,6 +103,12 @@ Coupler<D>::Coupler(const sph::CaseParams& fluid, std::vector<BodySpec> bodies,
   exchange_.resize(structures_.size());
   state_.resize(structures_.size());
   subcycles_.assign(structures_.size(), 1);
+  if (!solids.empty()) {
+    scheme_ = solids.front().coupling;
+    tolerance_ = solids.front().coupling_tolerance;
+    maxIterations_ = solids.front().coupling_iterations;
+  }
+  relax_ = std::make_unique<Relaxation>();
   gatherLoads();
 }
 
@@ -61,6 +130,28 @@ const ElasticStructure& Coupler<D>::solid(std::size_t k) const {
 // t^{n+1} comes from its structure, the fluid's from the fluid's step.
 template <int D>
 void Coupler<D>::step() {
+  if (scheme_ == SolidSpec::Coupling::Explicit)
+    explicitStep();
+  else
+    implicitStep();
+}
+
+template <int D>
+void Coupler<D>::advanceStructures(double dt) {
+  for (std::size_t k = 0; k < structures_.size(); ++k) {
+    Structure& s = *structures_[k];
+    const double limit = s.stableDt();
+    const int n = limit < dt ? static_cast<int>(std::ceil(dt / limit)) : 1;
+    subcycles_[k] = n;
+    if (n == 1)
+      s.advance(dt);
+    else
+      for (int i = 0; i < n; ++i) s.advance(dt / n);
+  }
+}
+
+template <int D>
+void Coupler<D>::explicitStep() {
   // 1. Fluid: kick to v^{n+1/2}, continuity rate at x^n.
   const double dt = sim_->beginStep();
   // 2. Fluid: drift to x^{n+1} (the structure particles wait for 4).
@@ -70,16 +161,7 @@ void Coupler<D>::step() {
     // 3. Structures: t^n -> t^{n+1} under the loads gathered at t^n (set
     //    in 6 of the last step), sub-cycled in equal parts where a
     //    structure's stable dt is shorter than the fluid's.
-    for (std::size_t k = 0; k < structures_.size(); ++k) {
-      Structure& s = *structures_[k];
-      const double limit = s.stableDt();
-      const int n = limit < dt ? static_cast<int>(std::ceil(dt / limit)) : 1;
-      subcycles_[k] = n;
-      if (n == 1)
-        s.advance(dt);
-      else
-        for (int i = 0; i < n; ++i) s.advance(dt / n);
-    }
+    advanceStructures(dt);
     // 4. Exchange: the interface points' positions, velocities and ghost
     //    offsets at t^{n+1} onto the structure particles.
     placeStructures();
@@ -92,10 +174,127 @@ void Coupler<D>::step() {
   gatherLoads();
 }
 
+// Implicit coupling: the step repeated until the interface motion the fluid
+// sees is the one the structures answer its loads with. With x the
+// interface points' positions and velocities at t^{n+1}, F the fluid step
+// (x -> loads) and S the structures' step from t^n (loads -> x), each
+// iteration evaluates xt = S(F(x)) and relaxes x towards it.
+template <int D>
+void Coupler<D>::implicitStep() {
+  // 0. Save the fluid and the structures at t^n.
+  sph::Simulation<D>& sim = *sim_;
+  typename sph::Simulation<D>::State fluidAtStart;
+  sim.saveState(fluidAtStart);
+  std::vector<Structure::State> atStart;
+  for (const auto& s : structures_) atStart.push_back(s->saveState());
+  const double dt = sim.nextDt();
+  std::vector<double> x, xt, r, next, reference;
+  {
+    ScopeTimer timer{couplingSeconds_};
+    // 1. Predictor: the structures advance under the loads of t^n (the
+    //    explicit step's motion).
+    advanceStructures(dt);
+    interfaceVector(x);
+    relax_->beginStep();
+  }
+  for (const auto& s : structures_)
+    for (const Vec3& p : s->referencePoints())
+      for (int d = 0; d < D; ++d) reference.push_back(p[d]);
+  converged_ = false;
+  for (iterations_ = 1;; ++iterations_) {
+    // 2. Fluid step t^n -> t^{n+1} with the interface at x.
+    if (iterations_ > 1) sim.restoreState(fluidAtStart);
+    sim.beginStep();
+    sim.drift(sph::StructureDrift::Placed);
+    {
+      ScopeTimer timer{couplingSeconds_};
+      setInterfaceVector(x);
+      placeState();
+    }
+    sim.endStep();
+    // 3. Its loads; the structures step again from t^n under them.
+    ScopeTimer timer{couplingSeconds_};
+    gatherLoads();
+    for (std::size_t k = 0; k < structures_.size(); ++k) structures_[k]->restoreState(atStart[k]);
+    advanceStructures(dt);
+    interfaceVector(xt);
+    // 4. Residual on the positions, relative to the interface's
+    //    displacement from its reference (floor: 1e-9 m per point).
+    r.resize(x.size());
+    double rn = 0.0, un = 0.0;
+    std::size_t pos = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) r[i] = xt[i] - x[i];
+    for (std::size_t j = 0; j < reference.size(); ++j) {
+      const std::size_t i = (j / D) * 2 * D + j % D;  // position entries of point j / D
+      rn += r[i] * r[i];
+      un += (xt[i] - reference[j]) * (xt[i] - reference[j]);
+      ++pos;
+    }
+    const double floor2 = 1e-18 * static_cast<double>(pos);
+    residual_ = std::sqrt(rn / std::max(un, floor2));
+    if (rn <= tolerance_ * tolerance_ * std::max(un, floor2)) {
+      converged_ = true;
+      break;
+    }
+    if (iterations_ >= maxIterations_) break;
+    // 5. Relaxation: the next interface motion.
+    if (scheme_ == SolidSpec::Coupling::IqnIls && relax_->update(xt, r, next)) {
+      x.swap(next);
+      continue;
+    }
+    if (scheme_ == SolidSpec::Coupling::Aitken && iterations_ > 1) {
+      // Aitken's dynamic factor from the last two residuals.
+      double num = 0.0, den = 0.0;
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        const double d = r[i] - relax_->rPrev[i];
+        num += relax_->rPrev[i] * d;
+        den += d * d;
+      }
+      if (den > 0.0) omega_ = std::clamp(-omega_ * num / den, -2.0, 2.0);
+    } else if (scheme_ == SolidSpec::Coupling::Aitken) {
+      omega_ = std::clamp(std::abs(omega_), 0.05, 0.5);  // the first iteration of a step
+    }
+    const double w = scheme_ == SolidSpec::Coupling::Aitken ? omega_ : 0.5;
+    if (scheme_ == SolidSpec::Coupling::Aitken) relax_->rPrev = r;
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] += w * r[i];
+  }
+  relax_->endStep();
+}
+
+template <int D>
+void Coupler<D>::interfaceVector(std::vector<double>& x) {
+  x.clear();
+  for (std::size_t k = 0; k < structures_.size(); ++k) {
+    structures_[k]->interfaceState(state_[k]);
+    const InterfaceState& s = state_[k];
+    for (std::size_t j = 0; j < s.position.size(); ++j) {
+      for (int d = 0; d < D; ++d) x.push_back(s.position[j][d]);
+      for (int d = 0; d < D; ++d) x.push_back(s.velocity[j][d]);
+    }
+  }
+}
+
+template <int D>
+void Coupler<D>::setInterfaceVector(const std::vector<double>& x) {
+  std::size_t i = 0;
+  for (std::size_t k = 0; k < structures_.size(); ++k) {
+    InterfaceState& s = state_[k];
+    for (std::size_t j = 0; j < s.position.size(); ++j) {
+      for (int d = 0; d < D; ++d) s.position[j][d] = x[i++];
+      for (int d = 0; d < D; ++d) s.velocity[j][d] = x[i++];
+    }
+  }
+}
+
 template <int D>
 void Coupler<D>::placeStructures() {
   if (structures_.empty()) return;
   for (std::size_t k = 0; k < structures_.size(); ++k) structures_[k]->interfaceState(state_[k]);
+  placeState();
+}
+
+template <int D>
+void Coupler<D>::placeState() {
   sim_->placeStructure([&](sph::Particles<D>& p) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (!p.isStructure(i)) continue;

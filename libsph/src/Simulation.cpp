@@ -370,6 +370,42 @@ Diagnostics Simulation<D>::diagnostics() const {
 }
 
 template <int D>
+void Simulation<D>::saveState(State& s) const {
+  requirePhase(Phase::Ready, "saveState");
+  s.particles = pts_;
+  s.grid = grid_;
+  s.t = t_;
+  s.steps = nsteps_;
+  s.limits = limits_;
+  s.lost_fluid = lost_fluid_;
+  s.lost_boundary = lost_boundary_;
+  s.penetrations = penetrations_;
+  s.gap = gap_;
+  s.closest = closest_;
+  s.closest_time = closestTime_;
+  s.fpress = fpress_;
+  s.fvisc = fvisc_;
+}
+
+template <int D>
+void Simulation<D>::restoreState(const State& s) {
+  requirePhase(Phase::Ready, "restoreState");
+  pts_ = s.particles;
+  grid_ = s.grid;
+  t_ = s.t;
+  nsteps_ = s.steps;
+  limits_ = s.limits;
+  lost_fluid_ = s.lost_fluid;
+  lost_boundary_ = s.lost_boundary;
+  penetrations_ = s.penetrations;
+  gap_ = s.gap;
+  closest_ = s.closest;
+  closestTime_ = s.closest_time;
+  fpress_ = s.fpress;
+  fvisc_ = s.fvisc;
+}
+
+template <int D>
 std::size_t Simulation<D>::bytes() const {
   std::size_t b = pts_.bytes() + grid_.bytes();
   const Impl& I = *impl_;

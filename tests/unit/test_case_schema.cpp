@@ -83,6 +83,19 @@ dof = "y"
 stiffness = 10.0
 [[body.prescribed]]
 dof = "x"
+[[solid]]
+name = "s"
+shape = "plate"
+min = [0.6, 0.0]
+max = [0.61, 0.05]
+elements = [1, 4]
+youngs_modulus = 1.0e6
+poisson_ratio = 0.3
+density = 1000.0
+wetted = ["xmin"]
+[[solid.prescribed]]
+group = "ymin"
+displacement = [0.0, 0.0]
 )";
 
 TEST(CaseSchema, DefaultsAreTheLibrarys) {
@@ -126,6 +139,19 @@ TEST(CaseSchema, DefaultsAreTheLibrarys) {
   EXPECT_EQ(law.law.frequency, fsi::MotionLaw{}.frequency);
   EXPECT_EQ(law.law.phase, fsi::MotionLaw{}.phase);
   EXPECT_EQ(c.petsc_options, "");
+  const fsi::SolidSpec sd;
+  const fsi::SolidParams sp;
+  const fsi::SolidSpec& sr = c.solids.at(0);
+  EXPECT_EQ(sr.solid.mesh.type, fsi::ElementType::Quad9);  // order 2
+  EXPECT_EQ(sr.solid.material.model, sp.material.model);
+  EXPECT_EQ(sr.solid.rayleigh_mass, sp.rayleigh_mass);
+  EXPECT_EQ(sr.solid.rayleigh_stiffness, sp.rayleigh_stiffness);
+  EXPECT_EQ(sr.solid.spectral_radius, sp.spectral_radius);
+  EXPECT_EQ(sr.layers, sd.layers);
+  EXPECT_EQ(sr.coupling, sd.coupling);
+  EXPECT_EQ(sr.coupling_tolerance, sd.coupling_tolerance);
+  EXPECT_EQ(sr.coupling_iterations, sd.coupling_iterations);
+  EXPECT_EQ(sr.solid.constraints.at(0).ramp_time, fsi::PrescribedDisplacement{}.ramp_time);
 }
 
 TEST(Params, ValidateChecksEveryRangeOfTheTable) {

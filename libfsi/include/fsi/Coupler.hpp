@@ -80,8 +80,19 @@ class Coupler {
   Coupler(const Coupler&) = delete;
   Coupler& operator=(const Coupler&) = delete;
 
-  /// One coupled step (the algorithm is written out in its definition).
+  /// One coupled step (the algorithm is written out in its definition):
+  /// explicit staggered, or, when the solids ask for implicit coupling,
+  /// sub-iterations of the step to a converged interface motion.
   void step();
+
+  /// Implicit coupling: sub-iterations of the last step (1 when explicit),
+  /// and whether they converged within the cap.
+  int iterations() const { return iterations_; }
+  bool converged() const { return converged_; }
+  /// The last step's final interface residual relative to the interface
+  /// displacement (0 when explicit).
+  double residual() const { return residual_; }
+  SolidSpec::Coupling scheme() const { return scheme_; }
 
   double time() const { return sim_->time(); }
   /// A time the steps must land on (sph::Simulation::setStop).
@@ -111,8 +122,16 @@ class Coupler {
   double couplingSeconds() const { return couplingSeconds_; }
 
  private:
+  void explicitStep();
+  void implicitStep();
+  void advanceStructures(double dt);
   void placeStructures();
+  /// The interface states in state_ onto the structure particles.
+  void placeState();
   void gatherLoads();
+  /// The interface points' positions and velocities, all structures, as one vector.
+  void interfaceVector(std::vector<double>& x);
+  void setInterfaceVector(const std::vector<double>& x);
 
   std::vector<BodySpec> specs_;
   std::vector<std::unique_ptr<Structure>> structures_;
@@ -122,6 +141,16 @@ class Coupler {
   std::vector<std::size_t> pointById_;    ///< interface point of each structure particle, by id
   std::vector<int> subcycles_;
   double couplingSeconds_ = 0.0;
+  // Implicit coupling.
+  SolidSpec::Coupling scheme_ = SolidSpec::Coupling::Explicit;
+  double tolerance_ = 1e-4;
+  int maxIterations_ = 20;
+  int iterations_ = 1;
+  bool converged_ = true;
+  double residual_ = 0.0;
+  double omega_ = 0.5;  ///< Aitken's factor, carried from step to step
+  struct Relaxation;
+  std::unique_ptr<Relaxation> relax_;
   std::unique_ptr<sph::Simulation<D>> sim_;
 };
 

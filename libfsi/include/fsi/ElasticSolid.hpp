@@ -38,7 +38,7 @@ struct MaterialParams {
     StVenantKirchhoff,  ///< S = lambda tr(E) I + 2 mu E, E Green-Lagrange
     NeoHookean          ///< compressible: W = mu/2 (I1 - 3) - mu ln J + lambda/2 (ln J)^2
   };
-  Model model = Model::StVenantKirchhoff;
+  Model model = Model::NeoHookean;
   double youngs_modulus = 0.0;  ///< E [Pa]
   double poisson_ratio = 0.3;   ///< nu, in [0, 0.5)
   double density = 0.0;         ///< rho_s [kg/m^3]

@@ -36,6 +36,14 @@ struct SolidSpec {
   std::vector<std::string> wetted;
   int layers = 3;  ///< interface particle layers under the wetted surface
   std::vector<SolidProbe> probes;
+  /// Time coupling with the fluid (Coupler.hpp): explicit staggered, or
+  /// implicit sub-iterations relaxed by Aitken or IQN-ILS. The coupler
+  /// takes the scheme, tolerance and iteration cap of its solids (the case
+  /// reader makes them agree).
+  enum class Coupling { Explicit, Aitken, IqnIls };
+  Coupling coupling = Coupling::Explicit;
+  double coupling_tolerance = 1e-4;
+  int coupling_iterations = 20;
 };
 
 class ElasticStructure final : public Structure {

@@ -67,6 +67,10 @@ SolidMesh plateMesh(const Vec3& lo, const Vec3& hi, int nx, int ny, int order);
 /// xmin, xmax, ymin, ymax, zmin, zmax.
 SolidMesh boxMesh(const Vec3& lo, const Vec3& hi, int nx, int ny, int nz, int order);
 
+/// Whether reference point x lies in an element of the mesh (within 1e-9
+/// of its reference cell).
+bool pointInMesh(const SolidMesh& m, const Vec3& x);
+
 /// Reads a Gmsh .msh file through PETSc DMPlex: triangles (2D, z = 0) or
 /// tetrahedra (3D), raised to order 2 by midside nodes when order == 2.
 /// The physical groups of dimension dim-1 become groups under their names

@@ -180,6 +180,21 @@ struct ElasticSolid::Impl {
     petsc::check(ierr, what);
   }
 
+  /// Per element and quadrature point: the reference gradients dN/dX
+  /// (nen x dim, row-major) and the weight times det J0, computed once
+  /// (total Lagrangian: the reference configuration never changes).
+  std::vector<double> Gq, wq;
+
+  void referenceGradients(
+      std::size_t e, std::size_t iq,
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, fe::kMaxNodes, 3>& G) const {
+    const std::size_t nq = fe::quadrature(p.mesh.type).size();
+    const double* g = Gq.data() + (e * nq + iq) * static_cast<std::size_t>(nen * dim);
+    G.resize(nen, dim);
+    for (int a = 0; a < nen; ++a)
+      for (int j = 0; j < dim; ++j) G(a, j) = g[a * dim + j];
+  }
+
   std::size_t dofOf(std::size_t node, int d) const {
     return node * static_cast<std::size_t>(dim) + static_cast<std::size_t>(d);
   }
@@ -198,8 +213,9 @@ struct ElasticSolid::Impl {
                  double& detJ) const {
     fe::shape(p.mesh.type, xi, s);
     const std::size_t* c = p.mesh.element(e);
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3> J0(dim, dim);
-    J0.setZero();
+    Mat3 J0 = Mat3::Identity();  // padded with the identity in 2D
+    for (int i = 0; i < dim; ++i)
+      for (int j = 0; j < dim; ++j) J0(i, j) = 0.0;
     for (int a = 0; a < nen; ++a)
       for (int i = 0; i < dim; ++i)
         for (int j = 0; j < dim; ++j)
@@ -209,7 +225,7 @@ struct ElasticSolid::Impl {
     if (!(detJ > 0.0))
       throw Error("solid '" + p.name + "': element " + std::to_string(e) +
                   " has a non-positive Jacobian (tangled or wrongly ordered nodes)");
-    const auto Jinv = J0.inverse();
+    const Mat3 Jinv = J0.inverse();
     G.resize(nen, dim);
     for (int a = 0; a < nen; ++a)
       for (int j = 0; j < dim; ++j) {
@@ -237,14 +253,13 @@ struct ElasticSolid::Impl {
     const int n = nen * dim;
     f.setZero(n);
     if (K) K->setZero(n, n);
-    fe::ShapeValues s;
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, fe::kMaxNodes, 3> G;
     MaterialPoint mp;
     const bool linear = p.material.model == MaterialParams::Model::Linear;
-    for (const fe::QuadraturePoint& q : fe::quadrature(p.mesh.type)) {
-      double detJ = 0.0;
-      gradients(e, q.xi, s, G, detJ);
-      const double w = q.weight * detJ;
+    const std::size_t nq = fe::quadrature(p.mesh.type).size();
+    for (std::size_t iq = 0; iq < nq; ++iq) {
+      referenceGradients(e, iq, G);
+      const double w = wq[e * nq + iq];
       const Mat3 F = deformationGradient(e, G, disp);
       evaluateMaterial(p.material, F, mp, nullptr);
       const Mat3 Fk = linear ? Mat3::Identity() : F;  // kinematics of the force
@@ -451,6 +466,23 @@ void ElasticSolid::Impl::setup() {
   *M.out() = createMatrix(nnz);
   *J.out() = createMatrix(nnz);
 
+  {
+    const auto& rule = fe::quadrature(p.mesh.type);
+    const std::size_t ne = p.mesh.elementCount(), nq = rule.size();
+    Gq.assign(ne * nq * static_cast<std::size_t>(nen * dim), 0.0);
+    wq.assign(ne * nq, 0.0);
+    fe::ShapeValues sv;
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, fe::kMaxNodes, 3> Gr;
+    for (std::size_t e = 0; e < ne; ++e)
+      for (std::size_t iq = 0; iq < nq; ++iq) {
+        double detJ = 0.0;
+        gradients(e, rule[iq].xi, sv, Gr, detJ);
+        wq[e * nq + iq] = rule[iq].weight * detJ;
+        double* g = Gq.data() + (e * nq + iq) * static_cast<std::size_t>(nen * dim);
+        for (int a = 0; a < nen; ++a)
+          for (int j = 0; j < dim; ++j) g[a * dim + j] = Gr(a, j);
+      }
+  }
   // Consistent mass, with the full dim x dim blocks (zeros off the
   // diagonal) so that M, C and the tangent share one nonzero pattern.
   const double rho = p.material.density;

@@ -302,3 +302,19 @@ std::vector<FacetPoint> facetQuadrature(const SolidMesh& m, const Facet& f, int 
 }
 
 }  // namespace fsi::fe
+
+namespace fsi {
+
+bool pointInMesh(const SolidMesh& m, const Vec3& x) {
+  const int n = elementNodes(m.type);
+  std::vector<Vec3> xs(static_cast<std::size_t>(n));
+  for (std::size_t e = 0; e < m.elementCount(); ++e) {
+    const std::size_t* c = m.element(e);
+    for (int a = 0; a < n; ++a) xs[static_cast<std::size_t>(a)] = m.nodes[c[a]];
+    Vec3 xi{};
+    if (fe::inverseMap(m.type, xs, x, xi) && fe::insideReference(m.type, xi, 1e-9)) return true;
+  }
+  return false;
+}
+
+}  // namespace fsi

@@ -138,6 +138,25 @@ class Simulation {
   /// Bytes held by particles, grid and per-thread buffers.
   std::size_t bytes() const;
 
+  /// Everything a step reads that earlier steps wrote: the particles, the
+  /// neighbour grid they are sorted on, the time and step count, the dt
+  /// limits, the counters and the structure forces. restoreState() of a
+  /// saved state makes the next steps repeat bit for bit (an implicit
+  /// coupler iterates a step this way).
+  struct State {
+    Particles<D> particles;
+    CellGrid<D> grid;
+    double t = 0.0;
+    std::int64_t steps = 0;
+    DtLimits limits;
+    std::size_t lost_fluid = 0, lost_boundary = 0, penetrations = 0;
+    double gap = 0.0, closest = 0.0, closest_time = 0.0;
+    std::array<std::vector<double>, D> fpress, fvisc;
+  };
+  /// Between steps only (throws sph::Error within one).
+  void saveState(State& s) const;
+  void restoreState(const State& s);
+
   /// Fluid forces on the structure particles (kind Structure) from the last
   /// rate evaluation, indexed like particles() and zero for the others
   /// [N; N/m in 2D]: the pressure part, and the viscous part (artificial

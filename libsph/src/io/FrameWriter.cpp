@@ -28,7 +28,8 @@ FrameWriter::FrameWriter(fs::path dir, std::string base)
   const std::string prefix = base_ + "_";
   for (const auto& e : fs::directory_iterator(dir_ / "frames")) {
     const std::string name = e.path().filename().string();
-    if (name.rfind(prefix, 0) == 0 && e.path().extension() == ".vtp") {
+    const auto ext = e.path().extension();
+    if (name.rfind(prefix, 0) == 0 && (ext == ".vtp" || ext == ".vtu")) {
       fs::remove(e.path(), ec);
       if (ec) throw Error("cannot remove the earlier frame " + e.path().string());
       ++removed_;
@@ -95,7 +96,7 @@ void FrameWriter::write(const Simulation<D>& sim) {
   time->SetValue(0, sim.time());
   poly->GetFieldData()->AddArray(time);
 
-  const std::string rel = fmt::format("frames/{}_{:06d}.vtp", base_, entries_.size());
+  const std::string rel = fmt::format("frames/{}_{:06d}.vtp", base_, particleFrames_);
   // Written to a temporary name, then renamed: a frame is complete or absent.
   const fs::path tmp = dir_ / (rel + ".tmp");
   vtkNew<vtkXMLPolyDataWriter> w;
@@ -107,7 +108,13 @@ void FrameWriter::write(const Simulation<D>& sim) {
   std::error_code ec;
   fs::rename(tmp, dir_ / rel, ec);
   if (ec) throw Error("cannot rename " + tmp.string() + ": " + ec.message());
-  entries_.emplace_back(sim.time(), rel);
+  entries_.push_back({sim.time(), 0, rel});
+  ++particleFrames_;
+  writeCollection();
+}
+
+void FrameWriter::addDataset(double t, int part, const std::string& rel) {
+  entries_.push_back({t, part, rel});
   writeCollection();
 }
 
@@ -120,9 +127,9 @@ void FrameWriter::writeCollection() const {
     o << "<?xml version=\"1.0\"?>\n"
          "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
          "  <Collection>\n";
-    for (const auto& [t, file] : entries_)
-      o << fmt::format("    <DataSet timestep=\"{:.9g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t,
-                       file);
+    for (const Entry& e : entries_)
+      o << fmt::format("    <DataSet timestep=\"{:.9g}\" group=\"\" part=\"{}\" file=\"{}\"/>\n",
+                       e.t, e.part, e.file);
     o << "  </Collection>\n</VTKFile>\n";
     if (!o) throw Error("error writing " + tmp.string());
   }

@@ -25,7 +25,19 @@ class FrameWriter {
   template <int D>
   void write(const Simulation<D>& sim);
 
-  std::size_t frames() const { return entries_.size(); }
+  /// Lists another dataset of the time t in the collection, as part
+  /// `part` (> 0; part 0 is the particles), file `rel` relative to the
+  /// run's folder (written by the caller, complete), and rewrites the .pvd.
+  /// ParaView then shows every part of a time together.
+  void addDataset(double t, int part, const std::string& rel);
+  /// Frame files of this run go to frames/; a part's own file should be
+  /// named frames/<base>_<part name>_NNNNNN.<ext> (removed, like the
+  /// particle frames, when a new run starts in the folder).
+  const std::string& base() const { return base_; }
+  const std::filesystem::path& dir() const { return dir_; }
+
+  /// Particle frames written.
+  std::size_t frames() const { return particleFrames_; }
   std::size_t removedFrames() const { return removed_; }
   std::filesystem::path collectionPath() const { return dir_ / (base_ + ".pvd"); }
 
@@ -33,7 +45,13 @@ class FrameWriter {
   void writeCollection() const;
   std::filesystem::path dir_;
   std::string base_;
-  std::vector<std::pair<double, std::string>> entries_;  // time, relative file
+  struct Entry {
+    double t;
+    int part;
+    std::string file;  ///< relative to dir_
+  };
+  std::vector<Entry> entries_;
+  std::size_t particleFrames_ = 0;
   std::size_t removed_ = 0;
 };
 
