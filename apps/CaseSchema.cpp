@@ -645,8 +645,9 @@ Each solid writes, during the run:
 - `loads/<name>.csv` and `.h5`: the fluid's total force and moment on the
   solid, as for a `[[body]]`, the moment about the centroid of its nodes in
   the reference configuration.
-- `solids/<name>_probes.csv`: `t`, then for each probe `<probe>_ux, _uy,
-  _uz` (displacement [m]) and `<probe>_vx, _vy, _vz` (velocity [m/s]).
+- `solids/<name>.csv`: `t`, `kinetic_energy` and `strain_energy` of the
+  solid [J; J/m in 2D], then for each probe `<probe>_ux, _uy, _uz`
+  (displacement [m]) and `<probe>_vx, _vy, _vz` (velocity [m/s]).
 - `frames/<case>_<name>_NNNNNN.vtu`, listed in the run's `.pvd` as part 1,
   2, ... beside the particles (part 0): the deformed mesh with
   `displacement`, `velocity`, `green_lagrange_strain`, `cauchy_stress` and

@@ -148,32 +148,27 @@ class BodyOutput {
   std::vector<fsi::LoadsAverage> average_;
 };
 
-/// Per elastic solid: solids/<name>_probes.csv (each probe's displacement
-/// and velocity at the sample time) and a .vtu frame beside each particle
-/// frame, listed in the .pvd as part 1 + k.
+/// Per elastic solid: solids/<name>.csv (its kinetic and strain energy, and
+/// each probe's displacement and velocity, at the sample time) and a .vtu
+/// frame beside each particle frame, listed in the .pvd as part 1 + k.
 template <int D>
 class SolidOutput {
  public:
   SolidOutput(const fsi::Coupler<D>& c, const std::filesystem::path& dir) : c_(c) {
+    if (c.solidCount() > 0) std::filesystem::create_directories(dir / "solids");
     for (std::size_t k = 0; k < c.solidCount(); ++k) {
       const fsi::ElasticStructure& s = c.solid(k);
-      std::vector<std::string> cols;
+      std::vector<std::string> cols{"kinetic_energy", "strain_energy"};
       for (const fsi::SolidProbe& p : s.spec().probes)
         for (const char* q : {"ux", "uy", "uz", "vx", "vy", "vz"}) cols.push_back(p.name + "_" + q);
-      if (cols.empty()) {
-        probes_.push_back(nullptr);
-        continue;
-      }
-      std::filesystem::create_directories(dir / "solids");
       probes_.push_back(
-          std::make_unique<sph::io::CsvWriter>(dir / "solids" / (s.name() + "_probes.csv"), cols));
+          std::make_unique<sph::io::CsvWriter>(dir / "solids" / (s.name() + ".csv"), cols));
     }
   }
   void sample() {
     for (std::size_t k = 0; k < probes_.size(); ++k) {
-      if (!probes_[k]) continue;
       const fsi::ElasticStructure& s = c_.solid(k);
-      std::vector<double> row;
+      std::vector<double> row{s.solid().kineticEnergy(), s.solid().strainEnergy()};
       for (std::size_t j = 0; j < s.spec().probes.size(); ++j) {
         fsi::Vec3 u, v;
         s.probe(j, u, v);

@@ -4,7 +4,7 @@
     /usr/bin/python3 scripts/gate_tip.py RUN [RUN...] [--plot FILE.png]
 
 RUN: output folders of data/cases/elastic_gate2d.toml (or variants). Reads
-RUN/solids/gate_probes.csv (probe `tip`, the free end at mid-thickness) and
+RUN/solids/gate.csv (probe `tip`, the free end at mid-thickness) and
 prints the metrics of docs/validation/elastic_gate2d.md: the largest
 horizontal displacement and its time, the largest vertical displacement
 (upward, the experiment's sign), and the RMS difference of the horizontal
@@ -51,7 +51,7 @@ def interp(t, ts, xs):
 
 
 def metrics(run):
-    header, rows = read_csv(os.path.join(run, "solids", "gate_probes.csv"))
+    header, rows = read_csv(os.path.join(run, "solids", "gate.csv"))
     t = [r[0] for r in rows]
     ux = [r[header.index("tip_ux")] for r in rows]
     uy = [r[header.index("tip_uy")] for r in rows]

@@ -315,6 +315,10 @@ TEST(CaseFile, BadCaseFiles) {
        "'=', saw '1'"},
       {"missing_key.toml",
        "missing_key.toml:10:1: error: missing key 'numerics.end_time' (simulated time [s])"},
+      {"solid_bad_mesh.toml", "solid_bad_mesh.toml:15:8: error: key 'solid[0].mesh': mesh file '"},
+      {"solid_unknown_group.toml",
+       "solid_unknown_group.toml:22:12: error: key 'solid[0].clamped': the mesh has no boundary "
+       "group \"top\" (its groups: xmax, xmin, ymax, ymin)"},
   };
   for (const Case& c : cases) {
     const std::string path =

@@ -68,13 +68,33 @@ void evaluateMaterial(const MaterialParams& m, const Mat3& F, MaterialPoint& out
   if (energy) *energy = 0.5 * (out.S.array() * E.array()).sum();
 }
 
+/// Newton's stopping test: PETSc's default (relative residual rtol, update
+/// stol, ...), and converged too once the residual has fallen below 1e-6
+/// of its first value and then stops falling (halving at least per
+/// iteration): the floor the tangent's conditioning sets (a stiff plate's
+/// LU solves leave ~1e-9 of the load), which rtol alone would chase to the
+/// iteration cap.
+PetscErrorCode newtonConverged(SNES snes, PetscInt it, PetscReal xnorm, PetscReal gnorm,
+                               PetscReal f, SNESConvergedReason* reason, void* ctx) {
+  PetscReal* hist = static_cast<PetscReal*>(ctx);  // {first, previous}
+  PetscErrorCode ierr = SNESConvergedDefault(snes, it, xnorm, gnorm, f, reason, nullptr);
+  if (ierr != 0) return ierr;
+  if (it == 0) hist[0] = f;
+  if (*reason == SNES_CONVERGED_ITERATING && it > 0 && f <= 1e-6 * hist[0] && f > 0.5 * hist[1])
+    *reason = SNES_CONVERGED_FNORM_ABS;
+  hist[1] = f;
+  return 0;
+}
+
 /// Newton with full steps (no line search), the structural codes' default:
 /// the consistent tangent converges quadratically near the solution, and a
 /// backtracking search stalls once the residual reaches round-off.
-void fullNewton(SNES snes) {
+void fullNewton(SNES snes, PetscReal* hist) {
   SNESLineSearch ls = nullptr;
   petsc::check(SNESGetLineSearch(snes, &ls), "SNESGetLineSearch");
   petsc::check(SNESLineSearchSetType(ls, SNESLINESEARCHBASIC), "SNESLineSearchSetType");
+  petsc::check(SNESSetConvergenceTest(snes, newtonConverged, hist, nullptr),
+               "SNESSetConvergenceTest");
 }
 
 double ramp(double t, double T) {
@@ -155,6 +175,7 @@ struct ElasticSolid::Impl {
   mutable double saveSerial = 0.0;
   mutable double lastSaveSerial = -1.0;
   mutable int stepsSinceSave = 0;
+  PetscReal newtonHistory[2] = {0, 0}, staticHistory[2] = {0, 0};  ///< for newtonConverged
   /// What went wrong inside a PETSc callback (thrown again by the caller).
   std::string callbackError;
 
@@ -555,11 +576,12 @@ void ElasticSolid::Impl::setup() {
   check(TSSetMaxSNESFailures(ts, 1), "TSSetMaxSNESFailures");
   SNES snes = nullptr;
   check(TSGetSNES(ts, &snes), "TSGetSNES");
-  // Newton to a relative residual of 1e-10, or an update below 1e-12 of
-  // the displacement (round-off: the fluid's loads carry far
-  // more noise than that); direct sparse LU for the linear solves.
+  // Newton to a relative residual of 1e-10, an update below 1e-12 of the
+  // displacement, or the round-off floor (newtonConverged); the fluid's
+  // loads carry far more noise than any of these. Direct sparse LU for the
+  // linear solves.
   check(SNESSetTolerances(snes, 1e-50, 1e-10, 1e-12, 25, 10000), "SNESSetTolerances");
-  fullNewton(snes);
+  fullNewton(snes, newtonHistory);
   KSP ksp = nullptr;
   check(SNESGetKSP(snes, &ksp), "SNESGetKSP");
   check(KSPSetType(ksp, KSPPREONLY), "KSPSetType");
@@ -613,7 +635,17 @@ void ElasticSolid::advance(double dt) {
   Impl& I = *impl_;
   if (!(dt > 0.0)) throw Error("solid '" + I.p.name + "': advance needs dt > 0");
   check(TSSetTimeStep(I.ts, dt), "TSSetTimeStep");
-  I.checkCall(TSStep(I.ts), "TSStep");
+  const PetscErrorCode ierr = TSStep(I.ts);
+  if (ierr != 0 && I.callbackError.empty()) {
+    const char* text = nullptr;
+    PetscErrorMessage(ierr, &text, nullptr);
+    throw Error("solid '" + I.p.name + "': the step at t = " + std::to_string(I.t) +
+                " s did not converge (" + (text ? text : "PETSc error") +
+                "): Newton diverged (load too large for the step, or the mesh tangled); try a "
+                "smaller step, or -" +
+                I.p.options_prefix + "snes_monitor to see it");
+  }
+  I.checkCall(ierr, "TSStep");
   TSConvergedReason reason;
   check(TSGetConvergedReason(I.ts, &reason), "TSGetConvergedReason");
   if (reason < 0)
@@ -648,7 +680,7 @@ void ElasticSolid::solveStatic(int loadSteps) {
     check(SNESSetFunction(I.staticSnes, nullptr, &Impl::staticFunction, &I), "SNESSetFunction");
     check(SNESSetJacobian(I.staticSnes, I.J, I.J, &Impl::staticJacobian, &I), "SNESSetJacobian");
     check(SNESSetTolerances(I.staticSnes, 1e-50, 1e-10, 1e-12, 50, 10000), "SNESSetTolerances");
-    fullNewton(I.staticSnes);
+    fullNewton(I.staticSnes, I.staticHistory);
     KSP ksp = nullptr;
     check(SNESGetKSP(I.staticSnes, &ksp), "SNESGetKSP");
     check(KSPSetType(ksp, KSPPREONLY), "KSPSetType");
