@@ -624,6 +624,15 @@ Each body writes, during the run:
             "",
             "implicit: the most sub-iterations per step",
             {1.0, 200.0}},
+           {"advance_every",
+            T::Integer,
+            "1",
+            "",
+            "explicit: the solid advances once per this many fluid steps (the fluid "
+            "sub-cycles), under the loads averaged over the last such window, its interface "
+            "moving linearly in time in between; its outputs are then its state at its own "
+            "time, up to that many steps ahead of the fluid's",
+            {1.0, 1000.0}},
            {"prescribed", T::Tables, "", "",
             "groups with an imposed displacement: "
             "[`[[solid.prescribed]]`](#solidprescribed-zero-or-more-per-solid)"},

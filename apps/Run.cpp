@@ -409,13 +409,14 @@ std::vector<double> timeSteps(const BenchOptions& opt, Step step, CouplingClock 
   return wall;
 }
 
-/// Cases without bodies time sph::Simulation::step; cases with bodies time
-/// the coupled step (fsi::Coupler::step) and report the share of its wall
-/// time spent in the coupling (load sums, body advance, particle motion).
+/// Cases without bodies or solids time sph::Simulation::step; cases with
+/// them time the coupled step (fsi::Coupler::step) and report the share of
+/// its wall time spent in the coupling (load sums, structure advance,
+/// particle motion), and each solid's bytes per element.
 template <int D>
 void benchD(Case cs, const BenchOptions& opt) {
   sph::CaseParams& params = cs.fluid;
-  const bool bodies = !cs.bodies.empty();
+  const bool bodies = !cs.bodies.empty() || !cs.solids.empty();
   if (bodies && !cs.petsc_options.empty()) fsi::insertOptions(cs.petsc_options);
   std::vector<double> spacings = opt.spacings;
   if (spacings.empty()) spacings.push_back(params.numerics.spacing);
@@ -429,7 +430,7 @@ void benchD(Case cs, const BenchOptions& opt) {
       std::unique_ptr<fsi::Coupler<D>> coupler;
       std::unique_ptr<sph::Simulation<D>> alone;
       if (bodies)
-        coupler = std::make_unique<fsi::Coupler<D>>(params, cs.bodies);
+        coupler = std::make_unique<fsi::Coupler<D>>(params, cs.bodies, cs.solids);
       else
         alone = std::make_unique<sph::Simulation<D>>(params);
       const sph::Simulation<D>& sim = bodies ? coupler->fluid() : *alone;
@@ -450,8 +451,19 @@ void benchD(Case cs, const BenchOptions& opt) {
                  1e9 / rate, 1e9 / rate * np / nf, static_cast<double>(sim.bytes()) / np,
                  bodies ? fmt::format(" {:>11.2f}", median<D>(shares)) : std::string());
       std::fflush(stdout);
+      if (th == opt.threads.back() && dp == spacings.back())
+        for (std::size_t k = 0; coupler && k < coupler->solidCount(); ++k) {
+          const fsi::ElasticSolid& so = coupler->solid(k).solid();
+          fmt::print("solid '{}': {} {} elements, {} DOFs, {:.0f} bytes per element\n",
+                     coupler->solid(k).name(), so.mesh().elementCount(),
+                     fsi::elementName(so.mesh().type), so.dofs(), so.bytesPerElement());
+        }
     }
   }
+  if (bodies)
+    fmt::print(
+        "coupling %: the share of the step in the coupling (load sums, structure advance "
+        "with its Newton solves, particle motion)\n");
 }
 
 }  // namespace

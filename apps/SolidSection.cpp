@@ -138,6 +138,12 @@ fsi::SolidSpec SolidReader::read(const Table& t, const sph::CaseParams& fluid,
   s.coupling = schemes[choiceOr(t, "coupling")];
   s.coupling_tolerance = numberOr(t, "coupling_tolerance");
   s.coupling_iterations = integerOr(t, "coupling_iterations");
+  s.advance_every = integerOr(t, "advance_every");
+  if (s.advance_every > 1 && s.coupling != fsi::SolidSpec::Coupling::Explicit)
+    fail(t.keyPos("advance_every"),
+         fmt::format("key '{}': advance_every > 1 needs coupling = \"explicit\" (implicit "
+                     "sub-iterations repeat every fluid step)",
+                     t.keyOf("advance_every")));
   for (const Table& q : entries(t, "prescribed")) {
     checkKeys(q);
     const auto group = string(q, "group");

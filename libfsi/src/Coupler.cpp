@@ -109,6 +109,21 @@ Coupler<D>::Coupler(const sph::CaseParams& fluid, std::vector<BodySpec> bodies,
     maxIterations_ = solids.front().coupling_iterations;
   }
   relax_ = std::make_unique<Relaxation>();
+  windows_.resize(structures_.size());
+  for (std::size_t k = 0; k < solids.size(); ++k) {
+    Window& w = windows_[specs_.size() + k];
+    w.every = solids[k].advance_every;
+    if (w.every < 1)
+      throw Error("solid '" + solids[k].solid.name + "': advance_every must be >= 1");
+    if (w.every > 1 && scheme_ != SolidSpec::Coupling::Explicit)
+      throw Error("solid '" + solids[k].solid.name +
+                  "': advance_every > 1 needs explicit coupling (implicit sub-iterations repeat "
+                  "every fluid step)");
+    const std::size_t n = structures_[specs_.size() + k]->referencePoints().size();
+    w.impulseP.assign(n, Vec3{});
+    w.impulseV.assign(n, Vec3{});
+    w.position.assign(n, Vec3{});
+  }
   gatherLoads();
 }
 
@@ -137,9 +152,47 @@ void Coupler<D>::step() {
 }
 
 template <int D>
+void Coupler<D>::startWindow(std::size_t k, double dt) {
+  Window& w = windows_[k];
+  Structure& s = *structures_[k];
+  if (w.span > 0.0) {  // the last window's mean loads
+    InterfaceLoads mean;
+    for (std::size_t j = 0; j < w.impulseP.size(); ++j) {
+      Vec3 p{}, v{};
+      for (int d = 0; d < 3; ++d) {
+        p[d] = w.impulseP[j][d] / w.span;
+        v[d] = w.impulseV[j][d] / w.span;
+      }
+      mean.point.push_back(j);
+      mean.position.push_back(w.position[j]);
+      mean.pressure.push_back(p);
+      mean.viscous.push_back(v);
+    }
+    s.setLoads(mean);
+  }
+  for (auto* acc : {&w.impulseP, &w.impulseV}) std::fill(acc->begin(), acc->end(), Vec3{});
+  w.span = 0.0;
+  w.t0 = s.time();
+  s.interfaceState(w.s0);
+  const double length = w.every * dt;
+  const double limit = s.stableDt();
+  const int n = limit < length ? static_cast<int>(std::ceil(length / limit)) : 1;
+  subcycles_[k] = n;
+  for (int i = 0; i < n; ++i) s.advance(length / n);
+  w.t1 = s.time();
+  s.interfaceState(w.s1);
+}
+
+template <int D>
 void Coupler<D>::advanceStructures(double dt) {
   for (std::size_t k = 0; k < structures_.size(); ++k) {
     Structure& s = *structures_[k];
+    if (windows_[k].every > 1) {
+      // Fluid sub-cycling: a new window once the fluid has caught up with
+      // the structure (to a hundredth of a step).
+      if (sim_->time() >= windows_[k].t1 - 0.01 * dt) startWindow(k, dt);
+      continue;
+    }
     const double limit = s.stableDt();
     const int n = limit < dt ? static_cast<int>(std::ceil(dt / limit)) : 1;
     subcycles_[k] = n;
@@ -289,7 +342,23 @@ void Coupler<D>::setInterfaceVector(const std::vector<double>& x) {
 template <int D>
 void Coupler<D>::placeStructures() {
   if (structures_.empty()) return;
-  for (std::size_t k = 0; k < structures_.size(); ++k) structures_[k]->interfaceState(state_[k]);
+  for (std::size_t k = 0; k < structures_.size(); ++k) {
+    const Window& w = windows_[k];
+    if (w.every == 1) {
+      structures_[k]->interfaceState(state_[k]);
+      continue;
+    }
+    // Between the window's ends, linearly in time (t is the fluid's t^{n+1}).
+    const double th = std::clamp((sim_->time() - w.t0) / (w.t1 - w.t0), 0.0, 1.0);
+    InterfaceState& s = state_[k];
+    s = w.s1;
+    for (std::size_t j = 0; j < s.position.size(); ++j)
+      for (int d = 0; d < 3; ++d) {
+        s.position[j][d] = (1.0 - th) * w.s0.position[j][d] + th * w.s1.position[j][d];
+        s.velocity[j][d] = (1.0 - th) * w.s0.velocity[j][d] + th * w.s1.velocity[j][d];
+        s.ghost[j][d] = (1.0 - th) * w.s0.ghost[j][d] + th * w.s1.ghost[j][d];
+      }
+  }
   placeState();
 }
 
@@ -340,7 +409,24 @@ void Coupler<D>::gatherLoads() {
       L.force[d] = L.force_pressure[d] + L.force_viscous[d];
       L.moment[d] = L.moment_pressure[d] + L.moment_viscous[d];
     }
-    structures_[k]->setLoads(e);
+    Window& w = windows_[k];
+    if (w.every == 1) {
+      structures_[k]->setLoads(e);
+      continue;
+    }
+    // Fluid sub-cycling: the window's impulse per point (the loads of this
+    // step act over this step's dt; at construction there is none yet).
+    const double dt = sim_->steps() > 0 ? sim_->lastDt() : 0.0;
+    for (std::size_t i = 0; i < e.size(); ++i) {
+      const std::size_t j = e.point[i];
+      for (int d = 0; d < 3; ++d) {
+        w.impulseP[j][d] += dt * e.pressure[i][d];
+        w.impulseV[j][d] += dt * e.viscous[i][d];
+      }
+      w.position[j] = e.position[i];
+    }
+    w.span += dt;
+    if (sim_->steps() == 0) structures_[k]->setLoads(e);  // the initial loads
   }
 }
 

@@ -83,6 +83,44 @@ TEST(ImplicitCoupling, StabilisesALightGate) {
   EXPECT_NEAR(qn.ux / ai.ux, 1.0, 0.02);
 }
 
+// advance_every = 3: the solid steps once per three fluid steps, ahead of
+// the fluid by less than the window; its motion stays that of the solid
+// stepping with the fluid (advance_every = 1) to the lag's effect.
+TEST(FluidSubcycling, TheSolidAdvancesOncePerWindow) {
+  auto run = [](int every, double& ux, double& ahead, double& maxAhead) {
+    sphfsi::app::Case c =
+        sphfsi::app::loadFullCase(sphtest::sourcePath("data/cases/elastic_gate2d.toml"));
+    c.fluid.numerics.spacing = 0.0025;
+    c.solids.at(0).advance_every = every;
+    fsi::Coupler<2> coupler(c.fluid, c.bodies, c.solids);
+    maxAhead = 0.0;
+    double dtMax = 0.0;
+    while (coupler.time() < 0.03) {
+      dtMax = std::max(dtMax, coupler.fluid().nextDt());
+      coupler.step();
+      maxAhead = std::max(maxAhead, (coupler.solid(0).time() - coupler.time()) / dtMax);
+    }
+    fsi::Vec3 u, v;
+    coupler.solid(0).probe(0, u, v);
+    ux = u[0];
+    ahead = coupler.solid(0).time() - coupler.time();
+  };
+  double ux1 = 0, ux3 = 0, ahead1 = 0, ahead3 = 0, max1 = 0, max3 = 0;
+  run(1, ux1, ahead1, max1);
+  run(3, ux3, ahead3, max3);
+  std::printf(
+      "  advance_every 1: ux %.3f mm, solid ahead by at most %.3g dt; 3: ux %.3f mm, at most "
+      "%.3g dt\n",
+      1000 * ux1, max1, 1000 * ux3, max3);
+  EXPECT_NEAR(max1, 0.0, 1e-9);  // in step with the fluid (to round-off in the time sums)
+  EXPECT_GT(max3, 1.5);          // a window ahead: 2 steps after its start...
+  EXPECT_LE(max3, 3.0 + 1e-9);   // ...never more than the window
+  // The free end has opened by ~9 mm at 0.03 s; the window's lag moves it
+  // by a few tenths of a mm (1.6 mm at 0.03 s for 4 steps, the page's
+  // figure): 15 % bounds it.
+  EXPECT_NEAR(ux3 / ux1, 1.0, 0.15);
+}
+
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
   std::stringstream ss;

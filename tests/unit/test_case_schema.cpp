@@ -151,6 +151,7 @@ TEST(CaseSchema, DefaultsAreTheLibrarys) {
   EXPECT_EQ(sr.coupling, sd.coupling);
   EXPECT_EQ(sr.coupling_tolerance, sd.coupling_tolerance);
   EXPECT_EQ(sr.coupling_iterations, sd.coupling_iterations);
+  EXPECT_EQ(sr.advance_every, sd.advance_every);
   EXPECT_EQ(sr.solid.constraints.at(0).ramp_time, fsi::PrescribedDisplacement{}.ramp_time);
 }
 

@@ -27,7 +27,17 @@ SolidParams cantilever2d(int nx, int ny, MaterialParams::Model model, double h =
   return p;
 }
 
-/// Mean vertical displacement of the tip face's nodes.
+/// The 3D beam: L x b x h, Hex27 nx x 1 x 1, clamped at x = 0.
+SolidParams cantilever3d(int nx, double b, double h, MaterialParams::Model model) {
+  SolidParams p;
+  p.name = "beam3d";
+  p.mesh = fsi::boxMesh({0, 0, 0}, {kL, b, h}, nx, 1, 1, 2);
+  p.material = {model, kE, 0.0, kRho};
+  p.constraints.push_back({"xmin", {0, 0, 0}, 0.0});
+  return p;
+}
+
+/// Mean displacement component `component` of the tip face's nodes.
 double tipDeflection(const ElasticSolid& s, int component) {
   const auto nodes = s.mesh().groupNodes("xmax");
   double sum = 0.0;
@@ -230,11 +240,7 @@ TEST(ElasticSolid, GeneralizedAlphaIsSecondOrderOnOneDegreeOfFreedom) {
 
 TEST(ElasticSolid, Cantilever3dMatchesEulerBernoulli) {
   const double b = 0.1, h = 0.1;
-  SolidParams p;
-  p.name = "beam3d";
-  p.mesh = fsi::boxMesh({0, 0, 0}, {kL, b, h}, 10, 1, 1, 2);
-  p.material = {MaterialParams::Model::Linear, kE, 0.0, kRho};
-  p.constraints.push_back({"xmin", {0, 0, 0}, 0.0});
+  const SolidParams p = cantilever3d(10, b, h, MaterialParams::Model::Linear);
   ElasticSolid s(p);
   const double P = 10.0;
   s.setNodalForces(fsi::tractionLoads(s.mesh(), "xmax", {0, 0, -P / (b * h)}));
@@ -255,6 +261,23 @@ TEST(ElasticSolid, Cantilever3dMatchesEulerBernoulli) {
   std::printf("  3D f1 %.5f Hz, EB %.5f Hz, error %+.3f%%\n", 1.0 / Tp, f0,
               100 * (1.0 / Tp - f0) / f0);
   EXPECT_NEAR(1.0 / Tp / f0, 1.0, 0.03);
+}
+
+TEST(ElasticSolid, LargeDeflectionCantilever3dFollowsTheElastica) {
+  // The 2D test's beam as a 3D box, square section h x h, one Hex27 over
+  // the section: the same elastica, alpha = P L^2 / EI = 2.
+  const double alpha = 2.0, h = 0.02;
+  double du = 0.0, dv = 0.0;
+  elastica(alpha, du, dv);
+  ElasticSolid s(cantilever3d(40, h, h, MaterialParams::Model::StVenantKirchhoff));
+  const double EI = kE * h * h * h * h / 12.0;
+  const double P = alpha * EI / (kL * kL);
+  s.setNodalForces(fsi::tractionLoads(s.mesh(), "xmax", {0, 0, -P / (h * h)}));
+  s.solveStatic(10);
+  const double w = -tipDeflection(s, 2), u = -tipDeflection(s, 0);
+  std::printf("  3D elastica: w/L %.5f (exact %.5f), u/L %.5f (exact %.5f)\n", w, dv, u, du);
+  EXPECT_NEAR(w / dv, 1.0, 0.02);  // the 2D test's bound and reasons
+  EXPECT_NEAR(u / du, 1.0, 0.02);
 }
 
 TEST(ElasticSolid, SaveAndRestoreRepeatAStepBitForBit) {

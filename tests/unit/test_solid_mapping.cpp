@@ -40,19 +40,27 @@ fsi::SolidSpec ringSpec() {
 /// the accumulated rounding of the loads' reordering into the nodes).
 double roundoff(std::size_t n, double s) { return 4.0 * static_cast<double>(n) * 2.2e-16 * s; }
 
-void checkConservative(fsi::SolidSpec spec, double dp) {
-  fsi::ElasticStructure st(spec, dp);
-  const std::size_t n = st.referencePoints().size();
-  ASSERT_GT(n, 10u);
-  // Deform the solid (a random displacement field) so the points are not
-  // at their reference positions.
-  std::mt19937 rng(7);
+/// Deforms the solid by a random displacement field (up to 1 mm), at rest,
+/// so that its interface points are off their reference positions; returns
+/// the field, and the points' state in `now`.
+std::vector<double> deformRandomly(fsi::ElasticStructure& st, std::mt19937& rng,
+                                   fsi::InterfaceState& now) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   std::vector<double> u(st.solid().dofs()), v(st.solid().dofs(), 0.0);
   for (double& x : u) x = 1e-3 * U(rng);
   st.solid().setState(u, v);
-  fsi::InterfaceState now;
   st.interfaceState(now);
+  return u;
+}
+
+void checkConservative(fsi::SolidSpec spec, double dp) {
+  fsi::ElasticStructure st(spec, dp);
+  const std::size_t n = st.referencePoints().size();
+  ASSERT_GT(n, 10u);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  fsi::InterfaceState now;
+  const std::vector<double> u = deformRandomly(st, rng, now);
   fsi::InterfaceLoads L;
   for (std::size_t k = 0; k < n; ++k) {
     L.point.push_back(k);
@@ -119,6 +127,85 @@ TEST(SolidMapping, ForcesAreConservativeOnACurvedGmshSurface) {
 }
 TEST(SolidMapping, MotionIsConsistentOnAPlate) { checkConsistent(plateSpec(), 0.002); }
 TEST(SolidMapping, MotionIsConsistentOnACurvedGmshSurface) { checkConsistent(ringSpec(), 0.005); }
+
+// 3D: a box of Hex27 (the elastic_plate3d case's plate), a random
+// deformation, random forces; then a rigid rotation about an oblique axis.
+TEST(SolidMapping, ForcesAndMotionIn3d) {
+  fsi::SolidSpec spec;
+  spec.solid.name = "plate3d";
+  spec.solid.mesh = fsi::boxMesh({0.5, 0.05, 0.0}, {0.52, 0.15, 0.12}, 1, 2, 4, 2);
+  spec.solid.material = {fsi::MaterialParams::Model::NeoHookean, 2e6, 0.4, 1100.0};
+  spec.solid.constraints.push_back({"zmin", {0, 0, 0}, 0.0});
+  spec.wetted = {"xmin", "xmax", "ymin", "ymax", "zmax"};
+  fsi::ElasticStructure st(spec, 0.01);
+  const std::size_t n = st.referencePoints().size();
+  ASSERT_GT(n, 100u);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  fsi::InterfaceState now;
+  std::vector<double> u = deformRandomly(st, rng, now);
+  const std::vector<double> v(st.solid().dofs(), 0.0);
+  fsi::InterfaceLoads L;
+  Vec3 F{}, M{};
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 f{U(rng), U(rng), U(rng)};
+    L.point.push_back(k);
+    L.position.push_back(now.position[k]);
+    L.pressure.push_back(f);
+    L.viscous.push_back({0, 0, 0});
+    const Vec3& x = now.position[k];
+    for (int d = 0; d < 3; ++d) F[d] += f[d];
+    M[0] += x[1] * f[2] - x[2] * f[1];
+    M[1] += x[2] * f[0] - x[0] * f[2];
+    M[2] += x[0] * f[1] - x[1] * f[0];
+  }
+  st.setLoads(L);
+  Vec3 Fn{}, Mn{};
+  const auto& f = st.nodalForces();
+  const auto& nodes = st.solid().mesh().nodes;
+  for (std::size_t a = 0; a < nodes.size(); ++a) {
+    Vec3 x{}, fa{};
+    for (int d = 0; d < 3; ++d) {
+      x[d] = nodes[a][d] + u[3 * a + d];
+      fa[d] = f[3 * a + d];
+      Fn[d] += fa[d];
+    }
+    Mn[0] += x[1] * fa[2] - x[2] * fa[1];
+    Mn[1] += x[2] * fa[0] - x[0] * fa[2];
+    Mn[2] += x[0] * fa[1] - x[1] * fa[0];
+  }
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_NEAR(Fn[d], F[d], roundoff(n, static_cast<double>(n)));
+    EXPECT_NEAR(Mn[d], M[d], roundoff(n, 0.5 * static_cast<double>(n)));
+  }
+  // Rigid rotation by 0.4 rad about the axis (1, 2, 2)/3 through the origin.
+  const double th = 0.4, c = std::cos(th), s = std::sin(th);
+  const double k[3] = {1.0 / 3, 2.0 / 3, 2.0 / 3};
+  double R[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R[i][j] = (i == j ? c : 0.0) + (1 - c) * k[i] * k[j];
+  R[0][1] -= s * k[2];
+  R[0][2] += s * k[1];
+  R[1][0] += s * k[2];
+  R[1][2] -= s * k[0];
+  R[2][0] -= s * k[1];
+  R[2][1] += s * k[0];
+  for (std::size_t a = 0; a < nodes.size(); ++a)
+    for (int i = 0; i < 3; ++i) {
+      double x = 0.0;
+      for (int j = 0; j < 3; ++j) x += R[i][j] * nodes[a][j];
+      u[3 * a + i] = x - nodes[a][i];
+    }
+  st.solid().setState(u, v);
+  st.interfaceState(now);
+  const auto& P = st.referencePoints();
+  for (std::size_t q = 0; q < n; ++q)
+    for (int i = 0; i < 3; ++i) {
+      double x = 0.0;
+      for (int j = 0; j < 3; ++j) x += R[i][j] * P[q][j];
+      EXPECT_NEAR(now.position[q][i], x, 1e-15 * 64) << q;
+    }
+}
 
 TEST(SolidMapping, PointsFillTheWettedLayerOnly) {
   // The plate is 10 mm thick: at dp = 2 mm there are 5 sites across, and

@@ -151,6 +151,20 @@ class Coupler {
   double omega_ = 0.5;  ///< Aitken's factor, carried from step to step
   struct Relaxation;
   std::unique_ptr<Relaxation> relax_;
+  /// Fluid sub-cycling (SolidSpec::advance_every > 1): per structure, the
+  /// window's length in fluid steps (1: none), its start and end times and
+  /// interface states, and the loads' impulse over the window per point.
+  struct Window {
+    int every = 1;
+    double t0 = 0.0, t1 = 0.0;
+    InterfaceState s0, s1;
+    std::vector<Vec3> impulseP, impulseV, position;
+    double span = 0.0;
+  };
+  std::vector<Window> windows_;
+  /// Starts structure k's window at t^n (the fluid's step dt): loads
+  /// averaged over the last window, one advance over every * dt.
+  void startWindow(std::size_t k, double dt);
   std::unique_ptr<sph::Simulation<D>> sim_;
 };
 

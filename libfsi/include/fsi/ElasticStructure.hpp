@@ -44,6 +44,10 @@ struct SolidSpec {
   Coupling coupling = Coupling::Explicit;
   double coupling_tolerance = 1e-4;
   int coupling_iterations = 20;
+  /// Explicit coupling: the solid advances once per `advance_every` fluid
+  /// steps (the fluid sub-cycles), under the loads averaged over the last
+  /// such window, its interface moving linearly in time in between.
+  int advance_every = 1;
 };
 
 class ElasticStructure final : public Structure {

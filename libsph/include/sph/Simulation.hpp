@@ -112,6 +112,8 @@ class Simulation {
 
   double time() const { return t_; }
   std::int64_t steps() const { return nsteps_; }
+  /// The dt of the last step (of the one under way, between its phases).
+  double lastDt() const { return dt_; }
   /// The dt the next step will use: the limits' (computed from the current
   /// rates), shortened so that a step lands exactly on the next stop (see
   /// setStop) and on end_time: a step that would pass it ends on it, and
