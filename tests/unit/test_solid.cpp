@@ -207,35 +207,130 @@ TEST(ElasticSolid, LargeDeflectionCantileverFollowsTheElastica) {
   EXPECT_NEAR(-tipDeflection(n, 1) / dv, 1.0, 0.02);
 }
 
-// One degree of freedom: a unit square of Q4, nu = 0, clamped at x = 0,
-// its x = 1 side on rollers (y fixed). Stretching the free side by q gives
-// uniform strain q, strain energy E q^2 / 2 and kinetic energy
-// rho q'^2 / 6: q(t) = q0 cos(omega t), omega = sqrt(3 E / rho).
-TEST(ElasticSolid, GeneralizedAlphaIsSecondOrderOnOneDegreeOfFreedom) {
+// One degree of freedom: a unit square of Q4 (a unit cube of Hex8 in 3D),
+// nu = 0, clamped at x = 0, its x = 1 side on rollers (the other
+// directions fixed). Stretching the free side by q gives uniform strain q,
+// strain energy E q^2 / 2 and kinetic energy rho q'^2 / 6:
+// (rho/3) q'' + c q' + E q = 0, omega = sqrt(3 E / rho). Rayleigh damping
+// C = alpha M + beta K gives it the damping ratio
+// zeta = alpha / (2 omega) + beta omega / 2.
+SolidParams oneDof(int dim, double alpha, double beta) {
   SolidParams p;
   p.name = "sdof";
-  p.mesh = fsi::plateMesh({0, 0, 0}, {1, 1, 0}, 1, 1, 1);
+  p.mesh = dim == 2 ? fsi::plateMesh({0, 0, 0}, {1, 1, 0}, 1, 1, 1)
+                    : fsi::boxMesh({0, 0, 0}, {1, 1, 1}, 1, 1, 1, 1);
   p.material = {MaterialParams::Model::Linear, 3.0, 0.0, 1.0};  // omega = 3
+  p.rayleigh_mass = alpha;
+  p.rayleigh_stiffness = beta;
   p.constraints.push_back({"xmin", {0, 0, 0}, 0.0});
-  p.constraints.push_back({"xmax", {0, 0, 0}, 0.0, {false, true, false}});
+  p.constraints.push_back({"xmax", {0, 0, 0}, 0.0, {false, true, true}});
+  return p;
+}
+
+/// Relative error of q at t = T after n steps from q(0) = q0, q'(0) = 0,
+/// against the exact damped solution.
+double oneDofError(const SolidParams& p, int n, double zeta) {
   const double omega = 3.0, q0 = 1e-3, T = 2.0 * std::numbers::pi / omega;
-  std::vector<double> errors;
-  for (int n : {40, 80, 160, 320}) {
-    ElasticSolid s(p);
-    std::vector<double> u(s.dofs(), 0.0), v(s.dofs(), 0.0);
-    for (std::size_t node : s.mesh().groupNodes("xmax")) u[2 * node] = q0;
-    s.setState(u, v);
-    for (int i = 0; i < n; ++i) s.advance(T / n);
-    const std::size_t tip = s.mesh().groupNodes("xmax")[0];
-    errors.push_back(std::abs(s.displacement()[2 * tip] - q0 * std::cos(omega * s.time())) / q0);
+  ElasticSolid s(p);
+  const std::size_t D = static_cast<std::size_t>(s.dim());
+  std::vector<double> u(s.dofs(), 0.0), v(s.dofs(), 0.0);
+  const auto tip = s.mesh().groupNodes("xmax");
+  for (std::size_t node : tip) u[D * node] = q0;
+  s.setState(u, v);
+  for (int i = 0; i < n; ++i) s.advance(T / n);
+  const double t = s.time(), wd = omega * std::sqrt(1.0 - zeta * zeta);
+  const double exact = q0 * std::exp(-zeta * omega * t) *
+                       (std::cos(wd * t) + zeta / std::sqrt(1.0 - zeta * zeta) * std::sin(wd * t));
+  return std::abs(s.displacement()[D * tip[0]] - exact) / q0;
+}
+
+TEST(ElasticSolid, GeneralizedAlphaIsSecondOrderOnOneDegreeOfFreedom) {
+  for (int dim : {2, 3}) {
+    std::vector<double> errors;
+    for (int n : {40, 80, 160, 320}) errors.push_back(oneDofError(oneDof(dim, 0.0, 0.0), n, 0.0));
+    for (std::size_t k = 1; k < errors.size(); ++k) {
+      const double order = std::log2(errors[k - 1] / errors[k]);
+      std::printf("  %dD n = %d: error %.3e, order %.2f\n", dim, 40 << k, errors[k], order);
+      // Generalized-alpha is second-order accurate (Chung & Hulbert 1993):
+      // the measured order within 0.3 of 2 in the asymptotic range.
+      EXPECT_NEAR(order, 2.0, 0.3);
+    }
   }
-  for (std::size_t k = 1; k < errors.size(); ++k) {
-    const double order = std::log2(errors[k - 1] / errors[k]);
-    std::printf("  n = %d: error %.3e, order %.2f\n", 40 << k, errors[k], order);
-    // Generalized-alpha is second-order accurate (Chung & Hulbert 1993):
-    // the measured order within 0.3 of 2 in the asymptotic range.
-    EXPECT_NEAR(order, 2.0, 0.3);
+}
+
+TEST(ElasticSolid, RayleighDampingGivesItsDampingRatio) {
+  // zeta = 0.05 from each term alone, then 0.1 from both.
+  const double omega = 3.0;
+  struct Case {
+    double alpha, beta;
+  };
+  for (const Case c : {Case{0.3, 0.0}, Case{0.0, 0.1 / omega}, Case{0.3, 0.1 / omega}}) {
+    const double zeta = c.alpha / (2 * omega) + c.beta * omega / 2;
+    const double err = oneDofError(oneDof(2, c.alpha, c.beta), 320, zeta);
+    std::printf("  alpha %.3f, beta %.4f (zeta %.3f): error at T %.2e of q0\n", c.alpha, c.beta,
+                zeta, err);
+    // The undamped run's error at 320 steps is 5e-6 of q0 (the test
+    // above); the damped solution is as smooth: 1e-4 is 20 times that,
+    // and a damping ratio 10 % off errs by ~2e-2 (the amplitude after one
+    // period is exp(-2 pi zeta) = 0.73).
+    EXPECT_LT(err, 1e-4);
   }
+}
+
+TEST(ElasticSolid, PrescribedDisplacementStretchesABarUniformly) {
+  // A bar 1 x 0.1 on rollers at x = 0 (x fixed) and y = 0 (y fixed), its
+  // x = 1 end pulled by 0.01 m: uniform strain 0.01 and, in plane strain
+  // with free sides, u_y = -nu / (1 - nu) 0.01 y. Quad9 reproduce the
+  // linear field exactly; the constraint rows carry it.
+  SolidParams p;
+  p.name = "bar";
+  p.mesh = fsi::plateMesh({0, 0, 0}, {1, 0.1, 0}, 8, 2, 2);
+  p.material = {MaterialParams::Model::Linear, 1e6, 0.3, 1000.0};
+  p.constraints.push_back({"xmin", {0, 0, 0}, 0.0, {true, false, false}});
+  p.constraints.push_back({"ymin", {0, 0, 0}, 0.0, {false, true, false}});
+  p.constraints.push_back({"xmax", {0.01, 0, 0}, 0.0, {true, false, false}});
+  ElasticSolid s(p);
+  s.solveStatic(1);
+  const double nu = 0.3;
+  for (std::size_t a = 0; a < s.mesh().nodes.size(); ++a) {
+    const auto& X = s.mesh().nodes[a];
+    EXPECT_NEAR(s.displacement()[2 * a], 0.01 * X[0], 1e-12) << a;
+    EXPECT_NEAR(s.displacement()[2 * a + 1], -nu / (1 - nu) * 0.01 * X[1], 1e-12) << a;
+  }
+  // Ramped over 0.1 s in a dynamic run: half way at 0.05 s (to the stage
+  // equation's O(dt^2) on the cosine ramp), and exactly there after it.
+  p.constraints.back().ramp_time = 0.1;
+  ElasticSolid d(p);
+  const std::size_t end = d.mesh().groupNodes("xmax")[0];
+  for (int i = 0; i < 50; ++i) d.advance(1e-3);
+  EXPECT_NEAR(d.displacement()[2 * end], 0.005, 0.005 * 1e-3);
+  for (int i = 0; i < 150; ++i) d.advance(1e-3);
+  EXPECT_NEAR(d.displacement()[2 * end], 0.01, 0.01 * 1e-9);
+}
+
+TEST(ElasticSolid, GmshTet10CantileverMatchesEulerBernoulli) {
+  // tests/data/beam3d.geo: 1 m x 0.1 m x 0.1 m in 455 tetrahedra (about
+  // two across the section), raised to Tet10, clamped on "clamp".
+  SolidParams p;
+  p.name = "tets";
+  p.mesh = fsi::readGmshMesh(SPHFSI_SOURCE_DIR "/tests/data/beam3d.msh", 3, 2);
+  EXPECT_EQ(p.mesh.type, fsi::ElementType::Tet10);
+  EXPECT_EQ(p.mesh.groupList(), "clamp, sides, tip");
+  for (std::size_t a : p.mesh.groupNodes("clamp")) EXPECT_NEAR(p.mesh.nodes[a][0], 0.0, 1e-12);
+  p.material = {MaterialParams::Model::Linear, kE, 0.0, kRho};
+  p.constraints.push_back({"clamp", {0, 0, 0}, 0.0});
+  ElasticSolid s(p);
+  const double b = 0.1, h = 0.1, P = 10.0;
+  s.setNodalForces(fsi::tractionLoads(s.mesh(), "tip", {0, 0, -P / (b * h)}));
+  s.solveStatic(1);
+  const auto tip = s.mesh().groupNodes("tip");
+  double w = 0.0;
+  for (std::size_t a : tip) w -= s.displacement()[3 * a + 2];
+  w /= static_cast<double>(tip.size());
+  const double ref = P / (3.0 * kE * b * h * h * h / 12.0);
+  std::printf("  Tet10 tip %.6e, EB %.6e, error %+.3f%%\n", w, ref, 100 * (w - ref) / ref);
+  // 2 %, as for the Hex27 beam (Timoshenko's shear adds 0.6 %).
+  EXPECT_NEAR(w / ref, 1.0, 0.02);
 }
 
 TEST(ElasticSolid, Cantilever3dMatchesEulerBernoulli) {
