@@ -375,6 +375,27 @@ TEST(ElasticSolid, LargeDeflectionCantilever3dFollowsTheElastica) {
   EXPECT_NEAR(u / du, 1.0, 0.02);
 }
 
+TEST(ElasticSolid, EachSolidTakesItsOwnPetscOptions) {
+  // "-tuned_ts_alpha_radius 0.5" reaches the solid named "tuned" only: it
+  // then steps exactly as one given spectral_radius = 0.5, while "plain"
+  // keeps its 0.8.
+  fsi::insertOptions("-tuned_ts_alpha_radius 0.5");
+  auto run = [](const std::string& name, double radius) {
+    SolidParams p = oneDof(2, 0.0, 0.0);
+    p.name = name;
+    p.spectral_radius = radius;
+    ElasticSolid s(p);
+    std::vector<double> u(s.dofs(), 0.0), v(s.dofs(), 0.0);
+    for (std::size_t node : s.mesh().groupNodes("xmax")) u[2 * node] = 1e-3;
+    s.setState(u, v);
+    for (int i = 0; i < 20; ++i) s.advance(0.1);
+    return s.displacement();
+  };
+  const auto tuned = run("tuned", 0.8), half = run("plain", 0.5), plain = run("plain", 0.8);
+  EXPECT_EQ(tuned, half);
+  EXPECT_NE(tuned, plain);
+}
+
 TEST(ElasticSolid, SaveAndRestoreRepeatAStepBitForBit) {
   SolidParams p = cantilever2d(10, 1, MaterialParams::Model::StVenantKirchhoff);
   ElasticSolid s(p);
