@@ -174,32 +174,30 @@ void Coupler<D>::startWindow(std::size_t k, double dt) {
   w.span = 0.0;
   w.t0 = s.time();
   s.interfaceState(w.s0);
-  const double length = w.every * dt;
-  const double limit = s.stableDt();
-  const int n = limit < length ? static_cast<int>(std::ceil(length / limit)) : 1;
-  subcycles_[k] = n;
-  for (int i = 0; i < n; ++i) s.advance(length / n);
+  advanceSubcycled(k, w.every * dt);
   w.t1 = s.time();
   s.interfaceState(w.s1);
 }
 
 template <int D>
+void Coupler<D>::advanceSubcycled(std::size_t k, double length) {
+  Structure& s = *structures_[k];
+  const double limit = s.stableDt();
+  const int n = limit < length ? static_cast<int>(std::ceil(length / limit)) : 1;
+  subcycles_[k] = n;
+  for (int i = 0; i < n; ++i) s.advance(length / n);  // length / 1 == length exactly
+}
+
+template <int D>
 void Coupler<D>::advanceStructures(double dt) {
   for (std::size_t k = 0; k < structures_.size(); ++k) {
-    Structure& s = *structures_[k];
     if (windows_[k].every > 1) {
       // Fluid sub-cycling: a new window once the fluid has caught up with
       // the structure (to a hundredth of a step).
       if (sim_->time() >= windows_[k].t1 - 0.01 * dt) startWindow(k, dt);
       continue;
     }
-    const double limit = s.stableDt();
-    const int n = limit < dt ? static_cast<int>(std::ceil(dt / limit)) : 1;
-    subcycles_[k] = n;
-    if (n == 1)
-      s.advance(dt);
-    else
-      for (int i = 0; i < n; ++i) s.advance(dt / n);
+    advanceSubcycled(k, dt);
   }
 }
 

@@ -125,6 +125,9 @@ class Coupler {
   void explicitStep();
   void implicitStep();
   void advanceStructures(double dt);
+  /// Advances structure k by `length`, in equal parts where its stable dt
+  /// is shorter.
+  void advanceSubcycled(std::size_t k, double length);
   void placeStructures();
   /// The interface states in state_ onto the structure particles.
   void placeState();
