@@ -103,7 +103,7 @@ ElasticStructure::ElasticStructure(const SolidSpec& spec, double dp)
                lo[1] + (static_cast<double>(j) + 0.5) * dp,
                D == 3 ? lo[2] + (static_cast<double>(k) + 0.5) * dp : 0.0};
         Binding b;
-        if (!solid_.locate(x, b.element, b.xi)) continue;
+        if (!bind(x, b)) continue;
         const Vec3 q = nearestWetted(m, wet, x);
         const Vec3 toSurface = sub(q, x);
         if (std::sqrt(dot(toSurface, toSurface)) >= spec.layers * dp) continue;
@@ -113,7 +113,7 @@ ElasticStructure::ElasticStructure(const SolidSpec& spec, double dp)
         // the element holding it when there is one.
         const Vec3 g = scale(toSurface, 2.0);
         Binding gb;
-        if (!solid_.locate(add(X, g), gb.element, gb.xi)) gb.element = Binding().element;
+        if (!bind(add(X, g), gb)) gb = Binding();
         points_.push_back(X);
         ghosts_.push_back(g);
         pointBind_.push_back(b);
@@ -125,18 +125,22 @@ ElasticStructure::ElasticStructure(const SolidSpec& spec, double dp)
                 "particle spacing, or the wetted groups are wrong");
   for (const SolidProbe& p : spec.probes) {
     Binding b;
-    if (!solid_.locate(p.position, b.element, b.xi))
-      throw Error(who + "probe '" + p.name + "' lies outside the mesh");
+    if (!bind(p.position, b)) throw Error(who + "probe '" + p.name + "' lies outside the mesh");
     probeBind_.push_back(b);
   }
   nodal_.assign(solid_.dofs(), 0.0);
 }
 
+bool ElasticStructure::bind(const Vec3& x, Binding& b) const {
+  if (!solid_.locate(x, b.element, b.xi)) return false;
+  solid_.shapeFunctions(b.element, b.xi, b.N);
+  return true;
+}
+
 Vec3 ElasticStructure::interpolate(const Binding& b, const std::vector<double>& field,
                                    bool addReference) const {
   const SolidMesh& m = solid_.mesh();
-  std::vector<double> N;
-  solid_.shapeFunctions(b.element, b.xi, N);
+  const std::vector<double>& N = b.N;
   const std::size_t* c = m.element(b.element);
   const std::size_t D = static_cast<std::size_t>(m.dim);
   Vec3 out{};
@@ -167,10 +171,9 @@ void ElasticStructure::setLoads(const InterfaceLoads& loads) {
   const SolidMesh& m = solid_.mesh();
   const std::size_t D = static_cast<std::size_t>(m.dim);
   std::fill(nodal_.begin(), nodal_.end(), 0.0);
-  std::vector<double> N;
   for (std::size_t k = 0; k < loads.size(); ++k) {
     const Binding& b = pointBind_[loads.point[k]];
-    solid_.shapeFunctions(b.element, b.xi, N);
+    const std::vector<double>& N = b.N;
     const std::size_t* c = m.element(b.element);
     for (std::size_t a = 0; a < N.size(); ++a)
       for (std::size_t d = 0; d < D; ++d)

@@ -112,9 +112,6 @@ class ElasticSolid {
   /// Newton iterations of the last advance() or solveStatic() (summed over its solves).
   int newtonIterations() const;
 
-  /// Displacement and velocity at reference point X of element e with
-  /// reference coordinates xi (see locate()).
-  void pointState(std::size_t e, const Vec3& xi, Vec3& u, Vec3& v) const;
   /// The element holding reference point X and its reference coordinates
   /// there; false when X lies outside the mesh.
   bool locate(const Vec3& X, std::size_t& e, Vec3& xi) const;

@@ -82,7 +82,10 @@ class ElasticStructure final : public Structure {
   struct Binding {
     std::size_t element = std::numeric_limits<std::size_t>::max();  ///< max: none
     Vec3 xi{};
+    std::vector<double> N;  ///< the element's shape functions at xi (fixed: xi is)
   };
+  /// Binds reference point x to the element holding it; false if none.
+  bool bind(const Vec3& x, Binding& b) const;
   Vec3 interpolate(const Binding& b, const std::vector<double>& field, bool addReference) const;
 
   SolidSpec spec_;

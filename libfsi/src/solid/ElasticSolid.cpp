@@ -220,14 +220,6 @@ struct ElasticSolid::Impl {
     return node * static_cast<std::size_t>(dim) + static_cast<std::size_t>(d);
   }
 
-  /// Reference element nodes.
-  std::vector<Vec3> elementNodes(std::size_t e) const {
-    std::vector<Vec3> xs(static_cast<std::size_t>(nen));
-    const std::size_t* c = p.mesh.element(e);
-    for (int a = 0; a < nen; ++a) xs[static_cast<std::size_t>(a)] = p.mesh.nodes[c[a]];
-    return xs;
-  }
-
   /// Reference gradients G (nen x dim) and det J0 at quadrature point xi.
   void gradients(std::size_t e, const Vec3& xi, fe::ShapeValues& s,
                  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, fe::kMaxNodes, 3>& G,
@@ -376,14 +368,31 @@ struct ElasticSolid::Impl {
     petsc::check(VecRestoreArray(x, &a), "VecRestoreArray");
   }
 
+  /// Scratch of the callbacks: the displacement they are called at and
+  /// its internal force.
+  std::vector<double> scratchU, scratchF;
+  /// The internal force at displacement U into scratchF (U into
+  /// scratchU) and, if K, the tangent there into K.
+  void evaluateAt(Vec U, Mat K) {
+    scratchU.resize(ndof);
+    scratchF.resize(ndof);
+    toStd(U, scratchU);
+    assemble(scratchU, scratchF, K);
+  }
+  /// A tangent's constraint rows: kscale on the diagonal, zero elsewhere.
+  void constrainRows(Mat K) const {
+    petsc::check(MatZeroRows(K, static_cast<PetscInt>(constrainedRows.size()),
+                             constrainedRows.data(), kscale, nullptr, nullptr),
+                 "MatZeroRows");
+  }
+
   // F(t, U, V, A) = M A + C V + f_int(U) - f_ext - f_gravity; constrained
   // rows kscale (U_i - g_i(t)).
   static PetscErrorCode i2Function(TS, PetscReal tt, Vec U, Vec Vv, Vec A, Vec F, void* ctx) {
     auto& I = *static_cast<Impl*>(ctx);
     return I.guarded([&] {
-      std::vector<double> disp(I.ndof), fint(I.ndof);
-      toStd(U, disp);
-      I.assemble(disp, fint, nullptr);
+      I.evaluateAt(U, nullptr);
+      const std::vector<double>&disp = I.scratchU, &fint = I.scratchF;
       petsc::check(MatMult(I.M, A, F), "PETSc");
       if (I.C.get()) petsc::check(MatMultAdd(I.C, Vv, F, F), "PETSc");
       PetscScalar* f = nullptr;
@@ -402,14 +411,10 @@ struct ElasticSolid::Impl {
                                    PetscReal shiftA, Mat Jm, Mat, void* ctx) {
     auto& I = *static_cast<Impl*>(ctx);
     return I.guarded([&] {
-      std::vector<double> disp(I.ndof), fint(I.ndof);
-      toStd(U, disp);
-      I.assemble(disp, fint, Jm);
+      I.evaluateAt(U, Jm);
       petsc::check(MatAXPY(Jm, shiftA, I.M, SAME_NONZERO_PATTERN), "PETSc");
       if (I.C.get()) petsc::check(MatAXPY(Jm, shiftV, I.C, SAME_NONZERO_PATTERN), "PETSc");
-      petsc::check(MatZeroRows(Jm, static_cast<PetscInt>(I.constrainedRows.size()),
-                               I.constrainedRows.data(), I.kscale, nullptr, nullptr),
-                   "MatZeroRows");
+      I.constrainRows(Jm);
     });
   }
 
@@ -417,9 +422,9 @@ struct ElasticSolid::Impl {
   static PetscErrorCode staticFunction(SNES, Vec U, Vec F, void* ctx) {
     auto& I = *static_cast<Impl*>(ctx);
     return I.guarded([&] {
-      std::vector<double> disp(I.ndof), fint(I.ndof);
-      toStd(U, disp);
-      I.assemble(disp, fint, nullptr);
+      I.evaluateAt(U, nullptr);
+      const std::vector<double>& disp = I.scratchU;
+      std::vector<double>& fint = I.scratchF;
       for (std::size_t i = 0; i < I.ndof; ++i)
         fint[i] = I.constrained[i] >= 0
                       ? I.kscale * (disp[i] - I.staticLambda * I.prescribed(i, I.t))
@@ -430,12 +435,8 @@ struct ElasticSolid::Impl {
   static PetscErrorCode staticJacobian(SNES, Vec U, Mat Jm, Mat, void* ctx) {
     auto& I = *static_cast<Impl*>(ctx);
     return I.guarded([&] {
-      std::vector<double> disp(I.ndof), fint(I.ndof);
-      toStd(U, disp);
-      I.assemble(disp, fint, Jm);
-      petsc::check(MatZeroRows(Jm, static_cast<PetscInt>(I.constrainedRows.size()),
-                               I.constrainedRows.data(), I.kscale, nullptr, nullptr),
-                   "MatZeroRows");
+      I.evaluateAt(U, Jm);
+      I.constrainRows(Jm);
     });
   }
 
@@ -711,30 +712,7 @@ void ElasticSolid::solveStatic(int loadSteps) {
 }
 
 bool ElasticSolid::locate(const Vec3& X, std::size_t& e, Vec3& xi) const {
-  const Impl& I = *impl_;
-  const double tol = 1e-9;
-  for (std::size_t k = 0; k < I.p.mesh.elementCount(); ++k) {
-    const auto nodes = I.elementNodes(k);
-    // Bounding box first.
-    bool out = false;
-    for (int j = 0; j < I.dim && !out; ++j) {
-      double lo = 1e300, hi = -1e300;
-      for (const Vec3& n : nodes) {
-        lo = std::min(lo, n[static_cast<std::size_t>(j)]);
-        hi = std::max(hi, n[static_cast<std::size_t>(j)]);
-      }
-      const double pad = 1e-9 * (hi - lo);
-      out = X[static_cast<std::size_t>(j)] < lo - pad || X[static_cast<std::size_t>(j)] > hi + pad;
-    }
-    if (out) continue;
-    Vec3 r{};
-    if (fe::inverseMap(I.p.mesh.type, nodes, X, r) && fe::insideReference(I.p.mesh.type, r, tol)) {
-      e = k;
-      xi = r;
-      return true;
-    }
-  }
-  return false;
+  return fe::locate(impl_->p.mesh, X, e, xi);
 }
 
 void ElasticSolid::shapeFunctions(std::size_t e, const Vec3& xi, std::vector<double>& N) const {
@@ -742,20 +720,6 @@ void ElasticSolid::shapeFunctions(std::size_t e, const Vec3& xi, std::vector<dou
   fe::ShapeValues s;
   fe::shape(impl_->p.mesh.type, xi, s);
   N.assign(s.N.begin(), s.N.begin() + s.n);
-}
-
-void ElasticSolid::pointState(std::size_t e, const Vec3& xi, Vec3& uo, Vec3& vo) const {
-  const Impl& I = *impl_;
-  fe::ShapeValues s;
-  fe::shape(I.p.mesh.type, xi, s);
-  uo = {};
-  vo = {};
-  const std::size_t* c = I.p.mesh.element(e);
-  for (int a = 0; a < s.n; ++a)
-    for (int d = 0; d < I.dim; ++d) {
-      uo[static_cast<std::size_t>(d)] += s.N[static_cast<std::size_t>(a)] * I.u[I.dofOf(c[a], d)];
-      vo[static_cast<std::size_t>(d)] += s.N[static_cast<std::size_t>(a)] * I.v[I.dofOf(c[a], d)];
-    }
 }
 
 void ElasticSolid::nodalStrainStress(std::vector<Sym6>& strain, std::vector<Sym6>& cauchy) const {

@@ -1,5 +1,6 @@
 #include "Element.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -305,16 +306,38 @@ std::vector<FacetPoint> facetQuadrature(const SolidMesh& m, const Facet& f, int 
 
 namespace fsi {
 
-bool pointInMesh(const SolidMesh& m, const Vec3& x) {
+bool fe::locate(const SolidMesh& m, const Vec3& x, std::size_t& e, Vec3& xi) {
   const int n = elementNodes(m.type);
   std::vector<Vec3> xs(static_cast<std::size_t>(n));
-  for (std::size_t e = 0; e < m.elementCount(); ++e) {
-    const std::size_t* c = m.element(e);
+  for (std::size_t k = 0; k < m.elementCount(); ++k) {
+    const std::size_t* c = m.element(k);
     for (int a = 0; a < n; ++a) xs[static_cast<std::size_t>(a)] = m.nodes[c[a]];
-    Vec3 xi{};
-    if (fe::inverseMap(m.type, xs, x, xi) && fe::insideReference(m.type, xi, 1e-9)) return true;
+    // Bounding box first.
+    bool out = false;
+    for (int j = 0; j < m.dim && !out; ++j) {
+      double lo = 1e300, hi = -1e300;
+      for (const Vec3& p : xs) {
+        lo = std::min(lo, p[static_cast<std::size_t>(j)]);
+        hi = std::max(hi, p[static_cast<std::size_t>(j)]);
+      }
+      const double pad = 1e-9 * (hi - lo);
+      out = x[static_cast<std::size_t>(j)] < lo - pad || x[static_cast<std::size_t>(j)] > hi + pad;
+    }
+    if (out) continue;
+    Vec3 r{};
+    if (inverseMap(m.type, xs, x, r) && insideReference(m.type, r, 1e-9)) {
+      e = k;
+      xi = r;
+      return true;
+    }
   }
   return false;
+}
+
+bool pointInMesh(const SolidMesh& m, const Vec3& x) {
+  std::size_t e = 0;
+  Vec3 xi{};
+  return fe::locate(m, x, e, xi);
 }
 
 }  // namespace fsi

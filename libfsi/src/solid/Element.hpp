@@ -42,6 +42,10 @@ bool insideReference(ElementType t, const Vec3& xi, double tol);
 /// fails to converge. Exact for straight-sided elements up to round-off.
 bool inverseMap(ElementType t, const std::vector<Vec3>& nodes, const Vec3& x, Vec3& xi);
 
+/// The first element of m holding reference point x (within 1e-9 of its
+/// reference cell) and x's reference coordinates there; false if none.
+bool locate(const SolidMesh& m, const Vec3& x, std::size_t& e, Vec3& xi);
+
 /// Isoparametric image sum_a N_a(xi) X_a.
 Vec3 mapPoint(ElementType t, const std::vector<Vec3>& nodes, const Vec3& xi);
 
