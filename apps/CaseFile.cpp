@@ -302,14 +302,9 @@ void Reader::readBodies(const Table& top, Case& c) const {
   for (const Table& t : entries(top, "body")) {
     checkKeys(t);
     fsi::BodySpec b;
-    const auto name = string(t, "name");
-    if (!name) missing(t, "name", "names the loads file loads/<name>.csv");
-    if (!isIdentifier(*name, false))
-      failKey(*t.get("name"), t.keyOf("name"), "must be made of letters, digits and '_'");
-    for (const auto& other : c.bodies)
-      if (other.name == *name)
-        failKey(*t.get("name"), t.keyOf("name"), fmt::format("duplicate body name \"{}\"", *name));
-    b.name = *name;
+    std::vector<std::string> taken;
+    for (const auto& other : c.bodies) taken.push_back(other.name);
+    b.name = uniqueName(t, "names the loads file loads/<name>.csv", taken, "body name");
     const auto shape = choice(t, "shape");
     if (!shape) missing(t, "shape", "\"box\" or \"cylinder\"");
     if (*shape == 0) {

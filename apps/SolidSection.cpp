@@ -99,16 +99,9 @@ fsi::SolidSpec SolidReader::read(const Table& t, const sph::CaseParams& fluid,
   checkKeys(t);
   fsi::SolidSpec s;
   fsi::SolidParams& p = s.solid;
-  const auto name = string(t, "name");
-  if (!name) missing(t, "name", "names the solid's outputs and its PETSc options prefix");
-  if (!isIdentifier(*name, false))
-    failKey(*t.get("name"), t.keyOf("name"), "must be made of letters, digits and '_'");
-  for (const std::string& other : names)
-    if (other == *name)
-      failKey(*t.get("name"), t.keyOf("name"),
-              fmt::format("duplicate name \"{}\" (bodies and solids share one namespace)", *name));
-  names.push_back(*name);
-  p.name = *name;
+  p.name = uniqueName(t, "names the solid's outputs and its PETSc options prefix", names, "name",
+                      " (bodies and solids share one namespace)");
+  names.push_back(p.name);
   p.mesh = mesh(t);
   static constexpr fsi::MaterialParams::Model models[] = {
       fsi::MaterialParams::Model::NeoHookean, fsi::MaterialParams::Model::StVenantKirchhoff,
@@ -155,21 +148,16 @@ fsi::SolidSpec SolidReader::read(const Table& t, const sph::CaseParams& fluid,
   }
   for (const Table& q : entries(t, "probe")) {
     checkKeys(q);
-    const auto pname = string(q, "name");
-    if (!pname) missing(q, "name", "names the probe's columns");
-    if (!isIdentifier(*pname, false))
-      failKey(*q.get("name"), q.keyOf("name"), "must be made of letters, digits and '_'");
-    for (const auto& other : s.probes)
-      if (other.name == *pname)
-        failKey(*q.get("name"), q.keyOf("name"),
-                fmt::format("duplicate probe name \"{}\"", *pname));
+    std::vector<std::string> taken;
+    for (const auto& other : s.probes) taken.push_back(other.name);
+    const std::string pname = uniqueName(q, "names the probe's columns", taken, "probe name");
     const auto x = requiredVector(q, "position", static_cast<std::size_t>(dim_), perDimension(),
                                   "the probe's reference position [m]");
     if (!fsi::pointInMesh(p.mesh, {x[0], x[1], x[2]}))
       fail(q.keyPos("position"),
            fmt::format("key '{}': the probe '{}' lies outside the solid's mesh",
-                       q.keyOf("position"), *pname));
-    s.probes.push_back({*pname, {x[0], x[1], x[2]}});
+                       q.keyOf("position"), pname));
+    s.probes.push_back({pname, {x[0], x[1], x[2]}});
   }
   try {
     fsi::validate(p);

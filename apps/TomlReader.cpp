@@ -243,6 +243,20 @@ std::optional<std::string> TomlReader::string(const Table& t, std::string_view k
   return s->get();
 }
 
+std::string TomlReader::uniqueName(const Table& t, std::string_view meaning,
+                                   const std::vector<std::string>& taken, std::string_view what,
+                                   std::string_view note) const {
+  const auto name = string(t, "name");
+  if (!name) missing(t, "name", meaning);
+  if (!isIdentifier(*name, false))
+    failKey(*t.get("name"), t.keyOf("name"), "must be made of letters, digits and '_'");
+  for (const std::string& other : taken)
+    if (other == *name)
+      failKey(*t.get("name"), t.keyOf("name"),
+              fmt::format("duplicate {} \"{}\"{}", what, *name, note));
+  return *name;
+}
+
 std::optional<std::size_t> TomlReader::choice(const Table& t, std::string_view key) const {
   const std::vector<std::string_view>& options = spec(t, key).choices;
   const std::optional<std::string> s = string(t, key);

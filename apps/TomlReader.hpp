@@ -83,6 +83,11 @@ class TomlReader {
     return boolean(t, key).value_or(spec(t, key).dflt == "true");
   }
   std::optional<std::string> string(const Table& t, std::string_view key) const;
+  /// Key `name` of t: required (`meaning` completes the message), made of
+  /// [A-Za-z0-9_], and none of `taken` (else "duplicate <what> \"NAME\"<note>").
+  std::string uniqueName(const Table& t, std::string_view meaning,
+                         const std::vector<std::string>& taken, std::string_view what,
+                         std::string_view note = {}) const;
   /// Index of the value among the key's options, which are listed in the
   /// message otherwise.
   std::optional<std::size_t> choice(const Table& t, std::string_view key) const;
