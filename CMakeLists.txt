@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(sphfsi VERSION 0.1.0 LANGUAGES CXX)
+project(sphfsi VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -11,6 +11,19 @@ endif()
 option(SPHFSI_NATIVE "Compile for the host CPU (-march=native)" OFF)
 option(SPHFSI_WERROR "Treat warnings as errors" OFF)
 option(SPHFSI_TESTS "Build the test suite" ON)
+option(SPHFSI_SHARED "Build the installed shared libraries (sphfsi::sph, sphfsi::fsi)" ON)
+
+include(GNUInstallDirs)
+# Installed libraries and the command find PETSc, VTK and the rest where
+# they were found at build time.
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+
+# A shared library exporting only the symbols its version script names
+# (and refusing to link with an unresolved symbol).
+function(sphfsi_export_only target map)
+  target_link_options(${target} PRIVATE "LINKER:--version-script=${map}" "LINKER:--no-undefined")
+  set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${map})
+endfunction()
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
@@ -39,6 +52,9 @@ target_compile_options(sphfsi_options INTERFACE
 add_subdirectory(libsph)
 add_subdirectory(libfsi)
 add_subdirectory(apps)
+if(SPHFSI_SHARED)
+  include(cmake/Install.cmake)
+endif()
 
 if(SPHFSI_TESTS)
   enable_testing()

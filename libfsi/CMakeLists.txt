@@ -1,6 +1,6 @@
 # libfsi: structures on PETSc and (next) the coupler. PETSc stays out of the
 # public headers (include/fsi); its C++ layer is src/petsc.
-add_library(fsi
+set(FSI_SOURCES
   src/petsc/Petsc.cpp
   src/RigidBody.cpp
   src/RigidStructure.cpp
@@ -11,7 +11,10 @@ add_library(fsi
   src/solid/SolidMesh.cpp
   src/solid/ElasticSolid.cpp
   src/ElasticStructure.cpp
-  src/io/SolidFrames.cpp)
+  src/io/SolidFrames.cpp
+  src/external/SurfaceMesh.cpp
+  src/external/ExternalStructure.cpp)
+add_library(fsi STATIC ${FSI_SOURCES})
 add_library(fsi::fsi ALIAS fsi)
 target_include_directories(fsi PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(fsi PUBLIC sph::sph PRIVATE sphfsi_options PkgConfig::PETSc PkgConfig::HDF5 MPI::MPI_CXX Eigen3::Eigen
@@ -19,5 +22,23 @@ target_link_libraries(fsi PUBLIC sph::sph PRIVATE sphfsi_options PkgConfig::PETS
 # GCC 12 reports a false "may be used uninitialized" inside its AVX-512
 # intrinsics when it inlines Eigen's small fixed-size kernels (GCC bug
 # 105593); the element code itself is warning-clean.
+set(FSI_PRIVATE_DEPS PkgConfig::PETSc PkgConfig::HDF5 MPI::MPI_CXX Eigen3::Eigen
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 set_source_files_properties(src/solid/Element.cpp src/solid/ElasticSolid.cpp src/Coupler.cpp
+  src/api/Participant.cpp
   PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+
+# The installed coupler library (sphfsi::fsi): libfsi, the case reader
+# (added by apps/) and the API (fsi::Participant, the C API), exporting the
+# API only.
+if(SPHFSI_SHARED)
+  add_library(sphfsi_fsi SHARED ${FSI_SOURCES} src/api/Participant.cpp src/api/fsi_c.cpp)
+  set_target_properties(sphfsi_fsi PROPERTIES EXPORT_NAME fsi VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  target_include_directories(sphfsi_fsi PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(sphfsi_fsi PUBLIC sphfsi_sph
+    PRIVATE sphfsi_options fmt::fmt ${FSI_PRIVATE_DEPS})
+  sphfsi_export_only(sphfsi_fsi ${PROJECT_SOURCE_DIR}/cmake/fsi.map)
+endif()

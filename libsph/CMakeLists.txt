@@ -3,7 +3,7 @@ add_library(sph_headers INTERFACE)
 target_include_directories(sph_headers INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 
-add_library(sph
+set(SPH_SOURCES
   src/Params.cpp
   src/Geometry.cpp
   src/NeighborGrid.cpp
@@ -14,6 +14,9 @@ add_library(sph
   src/Probes.cpp
   src/io/FrameWriter.cpp
   src/io/CsvWriter.cpp)
+# The static library the command and the tests link; the installed shared
+# one (sphfsi::sph, below) is built from the same sources.
+add_library(sph STATIC ${SPH_SOURCES})
 add_library(sph::sph ALIAS sph)
 target_link_libraries(sph
   PUBLIC sph_headers OpenMP::OpenMP_CXX
@@ -23,3 +26,17 @@ target_compile_options(sph PRIVATE -O3)
 # cost more than the pair loop itself.
 set_source_files_properties(src/Simulation.cpp PROPERTIES
   COMPILE_OPTIONS "-fno-tree-loop-distribute-patterns")
+
+if(SPHFSI_SHARED)
+  add_library(sphfsi_sph SHARED ${SPH_SOURCES})
+  set_target_properties(sphfsi_sph PROPERTIES EXPORT_NAME sph VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  target_include_directories(sphfsi_sph PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(sphfsi_sph PUBLIC cxx_std_20)
+  target_link_libraries(sphfsi_sph PRIVATE sphfsi_options OpenMP::OpenMP_CXX fmt::fmt
+    VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+  target_compile_options(sphfsi_sph PRIVATE -O3)
+  sphfsi_export_only(sphfsi_sph ${PROJECT_SOURCE_DIR}/cmake/sph.map)
+endif()

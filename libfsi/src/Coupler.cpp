@@ -1,9 +1,10 @@
-#include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
 #include <deque>
 #include <fsi/Coupler.hpp>
 #include <fsi/Error.hpp>
+
+#include "Relaxation.hpp"
 
 namespace fsi {
 
@@ -18,71 +19,10 @@ struct ScopeTimer {
 };
 }  // namespace
 
-/// IQN-ILS (Degroote, Bathe & Vierendeels 2009): the interface motion's
-/// fixed point x = S(F(x)) solved by a least-squares quasi-Newton update
-/// built from the differences of residuals (V) and of structure outputs
-/// (W) of this step's iterations and, reused, of the last `reuse` steps'.
-template <int D>
-struct Coupler<D>::Relaxation {
-  static constexpr std::size_t kReuse = 8;  ///< steps whose columns are kept
-  std::deque<std::pair<std::vector<std::vector<double>>, std::vector<std::vector<double>>>> past;
-  std::vector<std::vector<double>> V, W;  ///< this step's columns
-  std::vector<double> rPrev, xtPrev;
-
-  void beginStep() {
-    V.clear();
-    W.clear();
-    rPrev.clear();
-    xtPrev.clear();
-  }
-  void endStep() {
-    if (V.empty()) return;
-    past.emplace_front(V, W);
-    while (past.size() > kReuse) past.pop_back();
-  }
-  /// The next iterate from x (this iterate), xt = S(F(x)) and r = xt - x;
-  /// false when there are no columns yet (the caller relaxes instead).
-  bool update(const std::vector<double>& xt, const std::vector<double>& r,
-              std::vector<double>& next) {
-    if (!rPrev.empty()) {
-      std::vector<double> dr(r.size()), dx(r.size());
-      for (std::size_t i = 0; i < r.size(); ++i) {
-        dr[i] = r[i] - rPrev[i];
-        dx[i] = xt[i] - xtPrev[i];
-      }
-      V.insert(V.begin(), dr);
-      W.insert(W.begin(), dx);
-    }
-    rPrev = r;
-    xtPrev = xt;
-    std::vector<const std::vector<double>*> v, w;
-    for (std::size_t k = 0; k < V.size(); ++k) v.push_back(&V[k]), w.push_back(&W[k]);
-    for (const auto& [pv, pw] : past)
-      for (std::size_t k = 0; k < pv.size(); ++k) v.push_back(&pv[k]), w.push_back(&pw[k]);
-    if (v.empty()) return false;
-    const auto n = static_cast<Eigen::Index>(r.size());
-    const auto m = static_cast<Eigen::Index>(std::min<std::size_t>(v.size(), r.size()));
-    Eigen::MatrixXd A(n, m);
-    for (Eigen::Index k = 0; k < m; ++k)
-      A.col(k) = Eigen::Map<const Eigen::VectorXd>(v[static_cast<std::size_t>(k)]->data(), n);
-    const Eigen::Map<const Eigen::VectorXd> rv(r.data(), n);
-    // Least squares min |V c + r| by QR with column pivoting; columns
-    // (nearly) dependent on the others are dropped by its threshold.
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
-    qr.setThreshold(1e-10);
-    const Eigen::VectorXd c = qr.solve(-rv);
-    next = xt;
-    for (Eigen::Index k = 0; k < m; ++k)
-      for (std::size_t i = 0; i < next.size(); ++i)
-        next[i] += c[k] * (*w[static_cast<std::size_t>(k)])[i];
-    return true;
-  }
-};
-
 template <int D>
 Coupler<D>::Coupler(const sph::CaseParams& fluid, std::vector<BodySpec> bodies,
-                    std::vector<SolidSpec> solids)
-    : specs_(std::move(bodies)) {
+                    std::vector<SolidSpec> solids, std::vector<std::unique_ptr<Structure>> others)
+    : specs_(std::move(bodies)), solidCount_(solids.size()) {
   for (const BodySpec& b : specs_) structures_.push_back(makeRigidStructure<D>(b, fluid));
   for (const SolidSpec& s : solids) {
     if (s.solid.mesh.dim != D)
@@ -90,6 +30,7 @@ Coupler<D>::Coupler(const sph::CaseParams& fluid, std::vector<BodySpec> bodies,
                   "D in a " + std::to_string(D) + "D case");
     structures_.push_back(std::make_unique<ElasticStructure>(s, fluid.numerics.spacing));
   }
+  for (auto& s : others) structures_.push_back(std::move(s));
   sph::Particles<D> P = particlesWithBodies<D>(fluid, specs_, structures_);
   // Ids are 0..N-1 in push order: the structure particles come last, each
   // structure's in its point order.
@@ -108,7 +49,7 @@ Coupler<D>::Coupler(const sph::CaseParams& fluid, std::vector<BodySpec> bodies,
     tolerance_ = solids.front().coupling_tolerance;
     maxIterations_ = solids.front().coupling_iterations;
   }
-  relax_ = std::make_unique<Relaxation>();
+  relax_ = std::make_unique<detail::IqnIls>();
   windows_.resize(structures_.size());
   for (std::size_t k = 0; k < solids.size(); ++k) {
     Window& w = windows_[specs_.size() + k];
@@ -294,14 +235,7 @@ void Coupler<D>::implicitStep() {
       continue;
     }
     if (scheme_ == SolidSpec::Coupling::Aitken && iterations_ > 1) {
-      // Aitken's dynamic factor from the last two residuals.
-      double num = 0.0, den = 0.0;
-      for (std::size_t i = 0; i < r.size(); ++i) {
-        const double d = r[i] - relax_->rPrev[i];
-        num += relax_->rPrev[i] * d;
-        den += d * d;
-      }
-      if (den > 0.0) omega_ = std::clamp(-omega_ * num / den, -2.0, 2.0);
+      omega_ = detail::aitkenFactor(omega_, r, relax_->rPrev);
     } else if (scheme_ == SolidSpec::Coupling::Aitken) {
       omega_ = std::clamp(std::abs(omega_), 0.05, 0.5);  // the first iteration of a step
     }
@@ -310,6 +244,22 @@ void Coupler<D>::implicitStep() {
     for (std::size_t i = 0; i < x.size(); ++i) x[i] += w * r[i];
   }
   relax_->endStep();
+}
+
+template <int D>
+void Coupler<D>::save(Snapshot& s) const {
+  sim_->saveState(s.fluid);
+  s.structures.clear();
+  for (const auto& st : structures_) s.structures.push_back(st->saveState());
+  s.loads = loads_;
+}
+
+template <int D>
+void Coupler<D>::restore(const Snapshot& s) {
+  sim_->restoreState(s.fluid);
+  for (std::size_t k = 0; k < structures_.size(); ++k)
+    structures_[k]->restoreState(s.structures[k]);
+  loads_ = s.loads;
 }
 
 template <int D>

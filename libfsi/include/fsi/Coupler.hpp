@@ -26,6 +26,10 @@
 
 namespace fsi {
 
+namespace detail {
+struct IqnIls;
+}
+
 /// Force and moment on a body, world frame, moment about its centre of mass.
 struct BodyLoads {
   Vec3 force{}, moment{};
@@ -72,10 +76,11 @@ class LoadsAverage {
 template <int D>
 class Coupler {
  public:
-  /// The case's fluid with the given bodies as rigid structures and the
-  /// given solids as elastic ones (structures bodyCount() .. after).
+  /// The case's fluid with the given bodies as rigid structures, the
+  /// given solids as elastic ones (structures bodyCount() .. after), and
+  /// other structures (an external code's, fsi::Participant) last.
   Coupler(const sph::CaseParams& fluid, std::vector<BodySpec> bodies,
-          std::vector<SolidSpec> solids = {});
+          std::vector<SolidSpec> solids = {}, std::vector<std::unique_ptr<Structure>> others = {});
   ~Coupler();
   Coupler(const Coupler&) = delete;
   Coupler& operator=(const Coupler&) = delete;
@@ -100,12 +105,13 @@ class Coupler {
   const sph::Simulation<D>& fluid() const { return *sim_; }
   std::size_t structureCount() const { return structures_.size(); }
   const Structure& structure(std::size_t k) const { return *structures_[k]; }
+  Structure& structure(std::size_t k) { return *structures_[k]; }
   /// The bodies of the case file, structures 0 .. bodyCount()-1.
   std::size_t bodyCount() const { return specs_.size(); }
   const RigidBody& body(std::size_t k) const;
   const BodySpec& spec(std::size_t k) const { return specs_[k]; }
   /// The elastic solids, structures bodyCount() + k.
-  std::size_t solidCount() const { return structures_.size() - specs_.size(); }
+  std::size_t solidCount() const { return solidCount_; }
   const ElasticStructure& solid(std::size_t k) const;
   /// Resultant loads from the last rate evaluation (the ones the next
   /// advance uses), moments about the structure's loadReference().
@@ -120,6 +126,17 @@ class Coupler {
   /// Wall time spent in the coupling (structure advance, exchanges) since
   /// construction [s].
   double couplingSeconds() const { return couplingSeconds_; }
+
+  /// The fluid's and every structure's state, and the loads: restoring a
+  /// snapshot puts the coupled problem back exactly (an external code's
+  /// implicit iterations repeat a time window from one).
+  struct Snapshot {
+    typename sph::Simulation<D>::State fluid;
+    std::vector<Structure::State> structures;
+    std::vector<BodyLoads> loads;
+  };
+  void save(Snapshot& s) const;
+  void restore(const Snapshot& s);
 
  private:
   void explicitStep();
@@ -143,6 +160,7 @@ class Coupler {
   std::vector<InterfaceState> state_;     ///< per structure, its points' kinematics
   std::vector<std::size_t> pointById_;    ///< interface point of each structure particle, by id
   std::vector<int> subcycles_;
+  std::size_t solidCount_ = 0;
   double couplingSeconds_ = 0.0;
   // Implicit coupling.
   SolidSpec::Coupling scheme_ = SolidSpec::Coupling::Explicit;
@@ -152,8 +170,7 @@ class Coupler {
   bool converged_ = true;
   double residual_ = 0.0;
   double omega_ = 0.5;  ///< Aitken's factor, carried from step to step
-  struct Relaxation;
-  std::unique_ptr<Relaxation> relax_;
+  std::unique_ptr<detail::IqnIls> relax_;
   /// Fluid sub-cycling (SolidSpec::advance_every > 1): per structure, the
   /// window's length in fluid steps (1: none), its start and end times and
   /// interface states, and the loads' impulse over the window per point.

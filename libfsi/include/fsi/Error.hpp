@@ -9,7 +9,20 @@ namespace fsi {
 
 class Error : public std::runtime_error {
  public:
-  explicit Error(const std::string& what) : std::runtime_error(what) {}
+  /// What went wrong, for callers that branch on it (the C API's codes).
+  enum class Kind {
+    Run,    ///< the simulation failed (unstable, PETSc, I/O)
+    Input,  ///< a bad case file, mesh or parameter
+    Order,  ///< a call out of order (fsi::Participant)
+    Size,   ///< a buffer of the wrong size
+    Value   ///< a NaN or infinite input value
+  };
+  explicit Error(const std::string& what, Kind kind = Kind::Run)
+      : std::runtime_error(what), kind_(kind) {}
+  Kind kind() const noexcept { return kind_; }
+
+ private:
+  Kind kind_;
 };
 
 /// Starts PETSc with the program's arguments if nobody has (so that options

@@ -118,11 +118,13 @@ class Simulation {
   /// rates), shortened so that a step lands exactly on the next stop (see
   /// setStop) and on end_time: a step that would pass it ends on it, and
   /// one that would leave less than itself before it takes half the time
-  /// left (so no step is shorter than half the limit).
+  /// left (so no step is shorter than half the limit). A stop set at
+  /// t + nextDt() is reached in one step: the limit may be stretched by
+  /// 1e-12 of itself to cover the round-off of (t + dt) - t.
   double nextDt() const {
     const double dt = limits_.dt(), left = nextStop() - t_;
     if (!(left > 0.0)) return dt;
-    if (dt >= left) return left;
+    if (dt * (1.0 + 1e-12) >= left) return left;
     return dt > 0.5 * left ? 0.5 * left : dt;
   }
   /// A time the steps must land on (a frame's time), in addition to

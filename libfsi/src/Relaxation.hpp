@@ -1,0 +1,88 @@
+#pragma once
+/// \file Relaxation.hpp
+/// Relaxation of a fixed-point iteration x = S(F(x)) of implicit coupling
+/// (internal to libfsi): Aitken's dynamic factor and IQN-ILS.
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <utility>
+#include <vector>
+
+namespace fsi::detail {
+
+/// IQN-ILS (Degroote, Bathe & Vierendeels 2009): the interface motion's
+/// fixed point x = S(F(x)) solved by a least-squares quasi-Newton update
+/// built from the differences of residuals (V) and of structure outputs
+/// (W) of this step's iterations and, reused, of the last `reuse` steps'.
+struct IqnIls {
+  static constexpr std::size_t kReuse = 8;  ///< steps whose columns are kept
+  std::deque<std::pair<std::vector<std::vector<double>>, std::vector<std::vector<double>>>> past;
+  std::vector<std::vector<double>> V, W;  ///< this step's columns
+  std::vector<double> rPrev, xtPrev;
+
+  void beginStep() {
+    V.clear();
+    W.clear();
+    rPrev.clear();
+    xtPrev.clear();
+  }
+  void endStep() {
+    if (V.empty()) return;
+    past.emplace_front(V, W);
+    while (past.size() > kReuse) past.pop_back();
+  }
+  /// The next iterate from x (this iterate), xt = S(F(x)) and r = xt - x;
+  /// false when there are no columns yet (the caller relaxes instead).
+  bool update(const std::vector<double>& xt, const std::vector<double>& r,
+              std::vector<double>& next) {
+    if (!rPrev.empty()) {
+      std::vector<double> dr(r.size()), dx(r.size());
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        dr[i] = r[i] - rPrev[i];
+        dx[i] = xt[i] - xtPrev[i];
+      }
+      V.insert(V.begin(), dr);
+      W.insert(W.begin(), dx);
+    }
+    rPrev = r;
+    xtPrev = xt;
+    std::vector<const std::vector<double>*> v, w;
+    for (std::size_t k = 0; k < V.size(); ++k) v.push_back(&V[k]), w.push_back(&W[k]);
+    for (const auto& [pv, pw] : past)
+      for (std::size_t k = 0; k < pv.size(); ++k) v.push_back(&pv[k]), w.push_back(&pw[k]);
+    if (v.empty()) return false;
+    const auto n = static_cast<Eigen::Index>(r.size());
+    const auto m = static_cast<Eigen::Index>(std::min<std::size_t>(v.size(), r.size()));
+    Eigen::MatrixXd A(n, m);
+    for (Eigen::Index k = 0; k < m; ++k)
+      A.col(k) = Eigen::Map<const Eigen::VectorXd>(v[static_cast<std::size_t>(k)]->data(), n);
+    const Eigen::Map<const Eigen::VectorXd> rv(r.data(), n);
+    // Least squares min |V c + r| by QR with column pivoting; columns
+    // (nearly) dependent on the others are dropped by its threshold.
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+    qr.setThreshold(1e-10);
+    const Eigen::VectorXd c = qr.solve(-rv);
+    next = xt;
+    for (Eigen::Index k = 0; k < m; ++k)
+      for (std::size_t i = 0; i < next.size(); ++i)
+        next[i] += c[k] * (*w[static_cast<std::size_t>(k)])[i];
+    return true;
+  }
+};
+
+/// Aitken's dynamic factor from the last two residuals r and rPrev and the
+/// last factor (Kuettler & Wall 2008), clamped to [-2, 2]; unchanged when
+/// the residuals do not differ.
+inline double aitkenFactor(double omega, const std::vector<double>& r,
+                           const std::vector<double>& rPrev) {
+  double num = 0.0, den = 0.0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const double d = r[i] - rPrev[i];
+    num += rPrev[i] * d;
+    den += d * d;
+  }
+  return den > 0.0 ? std::clamp(-omega * num / den, -2.0, 2.0) : omega;
+}
+
+}  // namespace fsi::detail

@@ -1,0 +1,491 @@
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fsi/Coupler.hpp>
+#include <fsi/Participant.hpp>
+#include <sph/Error.hpp>
+#include <sph/io/FrameWriter.hpp>
+#include <unordered_map>
+
+#include "../Relaxation.hpp"
+#include "../external/ExternalStructure.hpp"
+#include "CaseFile.hpp"
+
+namespace fsi {
+
+namespace {
+
+enum class Stage { Created, Meshed, Initialized, Finalized };
+
+const char* stageCall(Stage s) {
+  switch (s) {
+    case Stage::Created:
+      return "setInterfaceMesh()";
+    case Stage::Meshed:
+      return "initialize()";
+    default:
+      return "";
+  }
+}
+
+/// Runs f, turning the fluid's and the case reader's errors into fsi::Error.
+template <class F>
+auto translated(const char* call, F&& f) {
+  try {
+    return f();
+  } catch (const Error&) {
+    throw;
+  } catch (const sphfsi::app::CaseError& e) {
+    throw Error(e.what(), Error::Kind::Input);
+  } catch (const sph::Error& e) {
+    throw Error(std::string(call) + ": " + e.what());
+  } catch (const std::bad_alloc&) {
+    throw Error(std::string(call) + ": out of memory");
+  }
+}
+
+Error inputError(const std::string& what) { return Error(what, Error::Kind::Input); }
+
+}  // namespace
+
+// Hidden: its members are not part of the library's exported API.
+struct __attribute__((visibility("hidden"))) Participant::Impl {
+  sphfsi::app::Case cs;
+  InterfaceOptions opt;
+  Stage stage = Stage::Created;
+  int dim = 2;
+  std::vector<Vec3> nodes;
+  std::vector<std::array<std::size_t, 3>> facets;
+  std::unique_ptr<Coupler<2>> c2;
+  std::unique_ptr<Coupler<3>> c3;
+  ExternalStructure* ext = nullptr;
+  std::unique_ptr<sph::io::FrameWriter> frames;
+  double nextFrame = 0.0;
+  std::int64_t frameCount = 1;
+  // Implicit coupling.
+  bool needWrite = false, needRead = false;
+  int iteration = 0;   ///< 0: no window under way
+  int iterations = 1;  ///< of the last completed window
+  double windowStart = 0.0, windowDt = 0.0, omega = 0.5;
+  Coupler<2>::Snapshot snap2;
+  Coupler<3>::Snapshot snap3;
+  std::vector<double> x;  ///< the nodes' state the fluid last saw (u, v per node)
+  detail::IqnIls relax;
+
+  template <class F>
+  auto with(F&& f) {
+    return dim == 2 ? f(*c2) : f(*c3);
+  }
+  template <class F>
+  auto with(F&& f) const {
+    return dim == 2 ? f(static_cast<const Coupler<2>&>(*c2))
+                    : f(static_cast<const Coupler<3>&>(*c3));
+  }
+
+  void require(Stage s, const char* call) const {
+    if (stage == s) return;
+    if (stage == Stage::Finalized)
+      throw Error(
+          fmt::format("{}: the participant is finalized; no call may follow finalize()", call),
+          Error::Kind::Order);
+    if (static_cast<int>(stage) < static_cast<int>(s))
+      throw Error(fmt::format("{}: call {} first", call, stageCall(stage)), Error::Kind::Order);
+    throw Error(fmt::format("{}: too late: {} has been called already", call,
+                            s == Stage::Created ? "setInterfaceMesh()" : "initialize()"),
+                Error::Kind::Order);
+  }
+
+  void checkBuffer(std::size_t size, const char* call, const char* what) const {
+    const std::size_t want = nodes.size() * static_cast<std::size_t>(dim);
+    if (size != want)
+      throw Error(
+          fmt::format(
+              "{}: the {} buffer holds {} numbers; it must hold {} ({} nodes x {} components)",
+              call, what, size, want, nodes.size(), dim),
+          Error::Kind::Size);
+  }
+
+  void readNodal(std::span<const double> in, std::vector<Vec3>& out, const char* call,
+                 const char* what) {
+    checkBuffer(in.size(), call, what);
+    for (std::size_t i = 0; i < in.size(); ++i)
+      if (!std::isfinite(in[i]))
+        throw Error(fmt::format("{}: {} of node {} component {} is {} (must be finite)", call, what,
+                                i / static_cast<std::size_t>(dim),
+                                "xyz"[i % static_cast<std::size_t>(dim)], in[i]),
+                    Error::Kind::Value);
+    for (std::size_t a = 0; a < out.size(); ++a)
+      for (int d = 0; d < dim; ++d) out[a][d] = in[a * static_cast<std::size_t>(dim) + d];
+  }
+
+  double now() const {
+    return with([](const auto& c) { return c.time(); });
+  }
+  double endTime() const { return cs.fluid.numerics.end_time; }
+
+  template <int D>
+  void setStop(Coupler<D>& c, double windowEnd) {
+    double stop = windowEnd;
+    if (frames && nextFrame < stop) stop = nextFrame;
+    c.setStop(stop);
+  }
+
+  /// The fluid's steps over [t, t + dt] with the external nodes moving
+  /// from their state at t to the written one; frames on the way.
+  template <int D>
+  void window(Coupler<D>& c, double dt) {
+    const double t1 = c.time() + dt;
+    ext->beginWindow(dt);
+    while (c.time() < t1) {
+      setStop(c, t1);
+      const double h = c.fluid().nextDt();
+      if (!(h > 0.0) || !std::isfinite(h) || h < 1e-12 * endTime())
+        throw Error(fmt::format(
+            "advance(): the fluid became unstable at t = {:.6g} s (dt = {:.3g} s); reduce "
+            "numerics.cfl or the spacing, or check the displacements written",
+            c.time(), h));
+      c.step();
+      // Implicit windows may be repeated: their frames wait for complete().
+      if (opt.coupling == InterfaceOptions::Coupling::Explicit) frame(c);
+    }
+    ext->endWindow();
+    setStop(c, endTime());
+  }
+
+  template <int D>
+  void frame(const Coupler<D>& c) {
+    if (!frames || c.time() < nextFrame) return;
+    frames->write(c.fluid());
+    while (nextFrame <= c.time())
+      nextFrame = static_cast<double>(++frameCount) * cs.fluid.output.frame_interval;
+  }
+
+  /// The external nodes' written state as one vector (u, v per node).
+  void written(std::vector<double>& out) const {
+    out.clear();
+    for (std::size_t a = 0; a < nodes.size(); ++a) {
+      for (int d = 0; d < dim; ++d) out.push_back(ext->endDisplacement()[a][d]);
+      for (int d = 0; d < dim; ++d) out.push_back(ext->endVelocity()[a][d]);
+    }
+  }
+  void setWritten(const std::vector<double>& in) {
+    std::size_t i = 0;
+    for (std::size_t a = 0; a < nodes.size(); ++a) {
+      for (int d = 0; d < dim; ++d) ext->endDisplacement()[a][d] = in[i++];
+      for (int d = 0; d < dim; ++d) ext->endVelocity()[a][d] = in[i++];
+    }
+  }
+
+  void implicitAdvance(double dt) {
+    std::vector<double> xt;
+    written(xt);
+    if (iteration == 0) {
+      windowStart = now();
+      windowDt = dt;
+      with([&](auto& c) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(c)>, Coupler<2>>)
+          c.save(snap2);
+        else
+          c.save(snap3);
+      });
+      relax.beginStep();
+      x = xt;
+      iteration = 1;
+      with([&](auto& c) { window(c, dt); });
+      if (opt.max_iterations <= 1) return complete();
+      needRead = true;
+      return;
+    }
+    if (dt != windowDt)
+      throw Error(fmt::format("advance(): an iteration of the window from t = {:.9g} s must repeat "
+                              "its dt = {:.9g} s "
+                              "(got {:.9g} s)",
+                              windowStart, windowDt, dt),
+                  Error::Kind::Input);
+    // The residual of the positions (u entries), relative to the displacement.
+    std::vector<double> r(x.size());
+    double rn = 0.0, un = 0.0;
+    const std::size_t D = static_cast<std::size_t>(dim);
+    for (std::size_t i = 0; i < x.size(); ++i) r[i] = xt[i] - x[i];
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if ((i / D) % 2 == 0) rn += r[i] * r[i], un += xt[i] * xt[i];
+    const double floor2 = 1e-18 * static_cast<double>(nodes.size());
+    if (rn <= opt.tolerance * opt.tolerance * std::max(un, floor2) ||
+        iteration >= opt.max_iterations) {
+      setWritten(x);  // the state the fluid's window ends with
+      return complete();
+    }
+    std::vector<double> next;
+    if (opt.coupling == InterfaceOptions::Coupling::IqnIls && relax.update(xt, r, next)) {
+      x.swap(next);
+    } else {
+      if (opt.coupling == InterfaceOptions::Coupling::Aitken)
+        omega = iteration > 1 ? detail::aitkenFactor(omega, r, relax.rPrev)
+                              : std::clamp(std::abs(omega), 0.05, 0.5);
+      relax.rPrev = r;
+      const double w = opt.coupling == InterfaceOptions::Coupling::Aitken ? omega : 0.5;
+      for (std::size_t i = 0; i < x.size(); ++i) x[i] += w * r[i];
+    }
+    with([&](auto& c) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(c)>, Coupler<2>>)
+        c.restore(snap2);
+      else
+        c.restore(snap3);
+    });
+    setWritten(x);
+    ++iteration;
+    with([&](auto& c) { window(c, dt); });
+    needRead = true;
+  }
+
+  void complete() {
+    iterations = iteration;
+    iteration = 0;
+    needRead = false;
+    needWrite = true;
+    relax.endStep();
+    with([&](const auto& c) { frame(c); });
+  }
+};
+
+Participant::Participant(const std::string& caseFile, const InterfaceOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->cs = translated("Participant", [&] {
+    sphfsi::app::Case c = sphfsi::app::loadFullCase(caseFile);
+    try {
+      sph::validate(c.fluid);
+    } catch (const sph::Error& e) {
+      throw Error(caseFile + ": error: " + e.what(), Error::Kind::Input);
+    }
+    return c;
+  });
+  impl_->opt = options;
+  impl_->dim = impl_->cs.fluid.dimension;
+}
+
+Participant::Participant(const sph::CaseParams& fluid, const InterfaceOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  try {
+    sph::validate(fluid);
+  } catch (const sph::Error& e) {
+    throw Error(std::string("Participant: ") + e.what(), Error::Kind::Input);
+  }
+  impl_->cs.fluid = fluid;
+  impl_->opt = options;
+  impl_->dim = fluid.dimension;
+}
+
+Participant::~Participant() = default;
+Participant::Participant(Participant&&) noexcept = default;
+Participant& Participant::operator=(Participant&&) noexcept = default;
+
+int Participant::dimension() const { return impl_->dim; }
+
+void Participant::setInterfaceMesh(std::span<const double> coordinates,
+                                   std::span<const std::int64_t> facets,
+                                   std::span<const std::int64_t> ids) {
+  Impl& m = *impl_;
+  const char* call = "setInterfaceMesh()";
+  m.require(Stage::Created, call);
+  const std::size_t D = static_cast<std::size_t>(m.dim);
+  if (coordinates.empty() || coordinates.size() % D != 0)
+    throw inputError(
+        fmt::format("{}: {} coordinates are not {} per node", call, coordinates.size(), D));
+  const std::size_t n = coordinates.size() / D;
+  if (facets.empty() || facets.size() % D != 0)
+    throw inputError(fmt::format("{}: {} facet entries are not {} per facet ({})", call,
+                                 facets.size(), D, D == 2 ? "segments" : "triangles"));
+  if (!ids.empty() && ids.size() != n)
+    throw inputError(fmt::format("{}: {} ids for {} nodes", call, ids.size(), n));
+  std::vector<Vec3> nodes(n, Vec3{});
+  for (std::size_t i = 0; i < coordinates.size(); ++i) {
+    if (!std::isfinite(coordinates[i]))
+      throw Error(fmt::format("{}: coordinate {} of node {} is {} (must be finite)", call,
+                              "xyz"[i % D], i / D, coordinates[i]),
+                  Error::Kind::Value);
+    nodes[i / D][i % D] = coordinates[i];
+  }
+  std::unordered_map<std::int64_t, std::size_t> index;
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    if (!index.emplace(ids[k], k).second)
+      throw inputError(fmt::format("{}: node id {} is given twice (nodes {} and {})", call, ids[k],
+                                   index[ids[k]], k));
+  std::vector<std::array<std::size_t, 3>> fa(facets.size() / D);
+  for (std::size_t i = 0; i < facets.size(); ++i) {
+    const std::int64_t ref = facets[i];
+    std::size_t k = 0;
+    if (!ids.empty()) {
+      const auto it = index.find(ref);
+      if (it == index.end())
+        throw inputError(
+            fmt::format("{}: facet {} names node id {}, which is not among the {} ids given", call,
+                        i / D, ref, n));
+      k = it->second;
+    } else {
+      if (ref < 0 || static_cast<std::size_t>(ref) >= n)
+        throw inputError(fmt::format(
+            "{}: facet {} names node {}, but the nodes are numbered 0 to {} (pass ids for another "
+            "numbering)",
+            call, i / D, ref, n - 1));
+      k = static_cast<std::size_t>(ref);
+    }
+    fa[i / D][i % D] = k;
+  }
+  // The closed-surface checks (SurfaceMesh) run here, before initialize().
+  try {
+    SurfaceMesh check(m.dim, nodes, fa, std::string(call) + " '" + m.opt.name + "'");
+  } catch (const Error& e) {
+    throw inputError(e.what());
+  }
+  m.nodes = std::move(nodes);
+  m.facets = std::move(fa);
+  m.stage = Stage::Meshed;
+}
+
+void Participant::initialize() {
+  Impl& m = *impl_;
+  m.require(Stage::Meshed, "initialize()");
+  translated("initialize()", [&] {
+    const bool implicitSolid =
+        std::any_of(m.cs.solids.begin(), m.cs.solids.end(),
+                    [](const auto& s) { return s.coupling != SolidSpec::Coupling::Explicit; });
+    const bool implicitHere = m.opt.coupling != InterfaceOptions::Coupling::Explicit;
+    if (implicitHere &&
+        (implicitSolid || std::any_of(m.cs.solids.begin(), m.cs.solids.end(),
+                                      [](const auto& s) { return s.advance_every > 1; })))
+      throw Error(
+          "initialize(): implicit coupling of the external structure cannot be combined with the "
+          "case's own implicitly coupled or fluid-sub-cycling solids");
+    if (m.opt.max_iterations < 1 || !(m.opt.tolerance > 0.0))
+      throw Error("initialize(): max_iterations must be >= 1 and tolerance > 0");
+    if (!m.cs.petsc_options.empty()) insertOptions(m.cs.petsc_options);
+    SurfaceMesh mesh(m.dim, m.nodes, m.facets, "interface mesh '" + m.opt.name + "'");
+    std::unique_ptr<ExternalStructure> ext;
+    try {
+      ext = std::make_unique<ExternalStructure>(m.opt.name, std::move(mesh),
+                                                m.cs.fluid.numerics.spacing, m.opt.layers);
+    } catch (const Error& e) {
+      throw inputError(std::string("initialize(): ") + e.what());
+    }
+    m.ext = ext.get();
+    std::vector<std::unique_ptr<Structure>> others;
+    others.push_back(std::move(ext));
+    if (m.dim == 2)
+      m.c2 = std::make_unique<Coupler<2>>(m.cs.fluid, m.cs.bodies, m.cs.solids, std::move(others));
+    else
+      m.c3 = std::make_unique<Coupler<3>>(m.cs.fluid, m.cs.bodies, m.cs.solids, std::move(others));
+    if (!m.opt.output.empty() && m.cs.fluid.output.frame_interval > 0.0) {
+      m.frames = std::make_unique<sph::io::FrameWriter>(m.opt.output, m.cs.fluid.name);
+      m.with([&](const auto& c) { m.frames->write(c.fluid()); });
+      m.nextFrame = m.cs.fluid.output.frame_interval;
+    }
+    m.with([&](auto& c) { m.setStop(c, m.endTime()); });
+  });
+  m.needWrite = m.opt.coupling != InterfaceOptions::Coupling::Explicit;
+  m.stage = Stage::Initialized;
+}
+
+std::size_t Participant::nodeCount() const {
+  if (impl_->stage == Stage::Created) impl_->require(Stage::Meshed, "nodeCount()");
+  return impl_->nodes.size();
+}
+
+std::size_t Participant::interfaceParticles() const {
+  impl_->require(Stage::Initialized, "interfaceParticles()");
+  return impl_->ext->referencePoints().size();
+}
+
+void Participant::writeDisplacements(std::span<const double> displacements) {
+  impl_->require(Stage::Initialized, "writeDisplacements()");
+  impl_->readNodal(displacements, impl_->ext->endDisplacement(), "writeDisplacements()",
+                   "displacement");
+}
+
+void Participant::writeVelocities(std::span<const double> velocities) {
+  impl_->require(Stage::Initialized, "writeVelocities()");
+  impl_->readNodal(velocities, impl_->ext->endVelocity(), "writeVelocities()", "velocity");
+}
+
+void Participant::advance(double dt) {
+  Impl& m = *impl_;
+  m.require(Stage::Initialized, "advance()");
+  const double left = maxTimeStepSize();
+  if (!(left > 0.0))
+    throw Error(fmt::format("advance(): the coupling has reached the case's end time {:g} s "
+                            "(isCouplingOngoing() is "
+                            "false); call finalize()",
+                            m.endTime()),
+                Error::Kind::Order);
+  if (!(dt > 0.0) || !std::isfinite(dt))
+    throw Error(fmt::format("advance(): dt = {} s; it must be positive and finite", dt),
+                Error::Kind::Value);
+  if (dt > left * (1.0 + 1e-12))
+    throw Error(fmt::format("advance(): dt = {:.9g} s passes the case's end time; at most "
+                            "maxTimeStepSize() = {:.9g} s",
+                            dt, left),
+                Error::Kind::Input);
+  if (m.iteration == 0) dt = std::min(dt, left);
+  translated("advance()", [&] {
+    if (m.opt.coupling == InterfaceOptions::Coupling::Explicit)
+      m.with([&](auto& c) { m.window(c, dt); });
+    else
+      m.implicitAdvance(dt);
+  });
+}
+
+void Participant::readForces(std::span<double> forces) const {
+  const Impl& m = *impl_;
+  m.require(Stage::Initialized, "readForces()");
+  m.checkBuffer(forces.size(), "readForces()", "force");
+  const std::vector<Vec3>& f = m.ext->nodalForces();
+  for (std::size_t a = 0; a < f.size(); ++a)
+    for (int d = 0; d < m.dim; ++d) forces[a * static_cast<std::size_t>(m.dim) + d] = f[a][d];
+}
+
+double Participant::maxTimeStepSize() const {
+  impl_->require(Stage::Initialized, "maxTimeStepSize()");
+  return std::max(0.0, impl_->endTime() - time());
+}
+
+double Participant::fluidTimeStepSize() const {
+  impl_->require(Stage::Initialized, "fluidTimeStepSize()");
+  if (impl_->iteration > 0) return impl_->windowDt;
+  return impl_->with([](const auto& c) { return c.fluid().nextDt(); });
+}
+
+bool Participant::isCouplingOngoing() const {
+  impl_->require(Stage::Initialized, "isCouplingOngoing()");
+  return time() < impl_->endTime();
+}
+
+double Participant::time() const {
+  impl_->require(Stage::Initialized, "time()");
+  return impl_->iteration > 0 ? impl_->windowStart : impl_->now();
+}
+
+bool Participant::requiresWritingCheckpoint() {
+  impl_->require(Stage::Initialized, "requiresWritingCheckpoint()");
+  return std::exchange(impl_->needWrite, false);
+}
+
+bool Participant::requiresReadingCheckpoint() {
+  impl_->require(Stage::Initialized, "requiresReadingCheckpoint()");
+  return std::exchange(impl_->needRead, false);
+}
+
+int Participant::iterations() const {
+  impl_->require(Stage::Initialized, "iterations()");
+  return impl_->iterations;
+}
+
+void Participant::finalize() {
+  Impl& m = *impl_;
+  if (m.stage == Stage::Finalized) m.require(Stage::Initialized, "finalize()");
+  m.frames.reset();
+  m.c2.reset();
+  m.c3.reset();
+  m.ext = nullptr;
+  m.stage = Stage::Finalized;
+}
+
+}  // namespace fsi
