@@ -19,9 +19,9 @@
 
 namespace {
 
-// The plate: its corners (the interface mesh, counter-clockwise), mass,
-// spring and gravity.
-const double kCorners[4][2] = {{0.15, 0.06}, {0.25, 0.06}, {0.25, 0.12}, {0.15, 0.12}};
+// The plate: its corners (the interface mesh, counter-clockwise; x, y of
+// each), mass, spring and gravity.
+const std::vector<double> kCorners{0.15, 0.06, 0.25, 0.06, 0.25, 0.12, 0.15, 0.12};
 const double kMass = 500.0 * 0.1 * 0.06;  // [kg/m]: density x area
 const double kStiffness = 2000.0;         // [N/m per m]
 const double kGravity = 9.81;             // [m/s^2]
@@ -55,10 +55,8 @@ int main(int argc, char** argv) {
 
     // 2. The interface mesh: the plate's outline, 4 nodes and 4 segments
     //    (node indices, 0-based; pass ids for another numbering).
-    std::vector<double> coordinates;
-    for (const auto& c : kCorners) coordinates.insert(coordinates.end(), {c[0], c[1]});
     const std::vector<std::int64_t> segments{0, 1, 1, 2, 2, 3, 3, 0};
-    fluid.setInterfaceMesh(coordinates, segments);
+    fluid.setInterfaceMesh(kCorners, segments);
     fluid.initialize();
     std::printf("plate: %zu interface particles\n", fluid.interfaceParticles());
 

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages sphfsi needs, if any is missing (idempotent;
 # needs root, or sudo). The list is the one DESIGN.md gives for this stage.
 set -euo pipefail
-packages=(g++ make cmake pkg-config clang-format git libgtest-dev libvtk9-dev libtomlplusplus-dev libcli11-dev libfmt-dev
+packages=(g++ gfortran make cmake pkg-config clang-format git libgtest-dev libvtk9-dev libtomlplusplus-dev libcli11-dev libfmt-dev
           libpetsc-real-dev libhdf5-openmpi-dev libeigen3-dev
           python3-matplotlib python3-numpy)
 missing=()

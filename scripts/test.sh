@@ -12,6 +12,7 @@ cd "$(dirname "$0")/.."
 ./scripts/check-format.sh
 ./scripts/build.sh -DSPHFSI_WERROR=ON
 (cd build && ctest --output-on-failure -j1 --timeout 1500)
-BUILD_DIR=build-portable NATIVE=OFF ./scripts/build.sh -DSPHFSI_WERROR=ON
+# (The shared libraries and the install test are built and run once, above.)
+BUILD_DIR=build-portable NATIVE=OFF ./scripts/build.sh -DSPHFSI_WERROR=ON -DSPHFSI_SHARED=OFF
 (cd build-portable && ctest --output-on-failure -j2 --timeout 600 -L unit)
 (cd build-portable && ctest --output-on-failure -j2 --timeout 600 -R '^(cli|Cli)\.')

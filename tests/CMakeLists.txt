@@ -32,5 +32,20 @@ target_link_libraries(fsi_unit_tests PRIVATE sphfsi_options fsi::fsi sphfsi_case
 target_compile_definitions(fsi_unit_tests PRIVATE SPHFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fsi_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# The coupler API through the installed shared library (its exports only),
+# and the install test: cmake --install, the examples built against the
+# installed package and run coupled (tests/install/check_install.sh).
+if(SPHFSI_SHARED)
+  add_executable(participant_tests unit/test_participant.cpp)
+  target_link_libraries(participant_tests PRIVATE sphfsi_fsi GTest::gtest_main)
+  target_compile_definitions(participant_tests PRIVATE SPHFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(participant_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  add_test(NAME install.examples
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR}
+      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install-test)
+  set_tests_properties(install.examples PROPERTIES LABELS "install;integration" TIMEOUT 900
+    DEPENDS participant_tests)
+endif()
+
 add_subdirectory(integration)
 add_subdirectory(validation)

@@ -1,0 +1,182 @@
+// The coupler API as an external code sees it (linked against the shared
+// library, libsphfsi_fsi, so only its exported API is reachable): the
+// state machine, the checks on buffers, values and meshes with their
+// documented messages and C error codes, and the implicit windows.
+#include <fsi/fsi.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fsi/Participant.hpp>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::string kCase = std::string(SPHFSI_SOURCE_DIR) + "/examples/spring_plate.toml";
+const std::vector<double> kCorners{0.15, 0.06, 0.25, 0.06, 0.25, 0.12, 0.15, 0.12};
+const std::vector<std::int64_t> kSegments{0, 1, 1, 2, 2, 3, 3, 0};
+
+/// The message and kind of the fsi::Error f throws ("" if none).
+template <class F>
+std::pair<std::string, fsi::Error::Kind> error(F&& f) {
+  try {
+    f();
+  } catch (const fsi::Error& e) {
+    return {e.what(), e.kind()};
+  }
+  return {"", fsi::Error::Kind::Run};
+}
+
+#define EXPECT_ERROR(call, kind, text)                           \
+  do {                                                           \
+    const auto e = error([&] { call; });                         \
+    EXPECT_EQ(e.second, fsi::Error::Kind::kind) << e.first;      \
+    EXPECT_NE(e.first.find(text), std::string::npos) << e.first; \
+  } while (0)
+
+TEST(Participant, CallsOutOfOrderNameTheCallToMakeFirst) {
+  fsi::Participant p(kCase);
+  std::vector<double> f(8);
+  EXPECT_ERROR(p.readForces(f), Order, "readForces(): call setInterfaceMesh() first");
+  EXPECT_ERROR(p.initialize(), Order, "initialize(): call setInterfaceMesh() first");
+  p.setInterfaceMesh(kCorners, kSegments);
+  EXPECT_ERROR(p.advance(1e-5), Order, "advance(): call initialize() first");
+  EXPECT_ERROR(p.setInterfaceMesh(kCorners, kSegments), Order,
+               "setInterfaceMesh(): too late: setInterfaceMesh() has been called already");
+  p.initialize();
+  EXPECT_ERROR(p.initialize(), Order, "too late: initialize() has been called already");
+  p.finalize();
+  EXPECT_ERROR(p.time(), Order, "time(): the participant is finalized");
+}
+
+TEST(Participant, BufferSizesAndValuesAreChecked) {
+  fsi::Participant p(kCase);
+  p.setInterfaceMesh(kCorners, kSegments);
+  p.initialize();
+  std::vector<double> seven(7), eight(8, 0.0);
+  EXPECT_ERROR(p.writeDisplacements(seven), Size,
+               "writeDisplacements(): the displacement buffer holds 7 numbers; it must hold 8 (4 "
+               "nodes x 2 components)");
+  EXPECT_ERROR(p.readForces(seven), Size, "the force buffer holds 7 numbers; it must hold 8");
+  eight[3] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_ERROR(p.writeVelocities(eight), Value,
+               "writeVelocities(): velocity of node 1 component y is nan (must be finite)");
+  EXPECT_ERROR(p.advance(std::numeric_limits<double>::quiet_NaN()), Value, "must be positive");
+  EXPECT_ERROR(p.advance(1.0), Input, "passes the case's end time");
+  // Nothing bad was taken in: the run goes on.
+  EXPECT_NO_THROW(p.advance(p.fluidTimeStepSize()));
+}
+
+TEST(Participant, MeshesWithUnknownNodesOrHolesAreRejected) {
+  fsi::Participant p(kCase);
+  EXPECT_ERROR(p.setInterfaceMesh(kCorners, std::vector<std::int64_t>{0, 1, 1, 2, 2, 9, 9, 0}),
+               Input, "facet 2 names node 9, but the nodes are numbered 0 to 3");
+  const std::vector<std::int64_t> ids{10, 20, 30, 40};
+  EXPECT_ERROR(
+      p.setInterfaceMesh(kCorners, std::vector<std::int64_t>{10, 20, 20, 30, 30, 50, 50, 10}, ids),
+      Input, "facet 2 names node id 50, which is not among the 4 ids given");
+  EXPECT_ERROR(p.setInterfaceMesh(kCorners, std::vector<std::int64_t>{0, 1, 1, 2, 2, 3}), Input,
+               "not closed");
+  std::vector<double> bad = kCorners;
+  bad[4] = std::numeric_limits<double>::infinity();
+  EXPECT_ERROR(p.setInterfaceMesh(bad, kSegments), Value, "coordinate x of node 2 is inf");
+  // The caller's numbering works, and the participant is still usable.
+  EXPECT_NO_THROW(
+      p.setInterfaceMesh(kCorners, std::vector<std::int64_t>{10, 20, 20, 30, 30, 40, 40, 10}, ids));
+  EXPECT_EQ(p.nodeCount(), 4u);
+}
+
+TEST(Participant, BadCaseFilesNameTheFile) {
+  EXPECT_ERROR(fsi::Participant("/nonexistent/case.toml"), Input, "/nonexistent/case.toml");
+}
+
+TEST(CApi, ErrorCodesAndMessages) {
+  fsi_participant* p = nullptr;
+  EXPECT_EQ(fsi_create("/nonexistent/case.toml", &p), FSI_ERROR_INPUT);
+  EXPECT_NE(std::string(fsi_last_error()).find("/nonexistent/case.toml"), std::string::npos);
+  EXPECT_EQ(p, nullptr);
+  EXPECT_EQ(fsi_initialize(nullptr), FSI_ERROR_ARGUMENT);
+  ASSERT_EQ(fsi_create(kCase.c_str(), &p), FSI_OK) << fsi_last_error();
+  double f[8];
+  EXPECT_EQ(fsi_read_forces(p, f, 8), FSI_ERROR_ORDER);
+  EXPECT_STREQ(fsi_last_error(), "readForces(): call setInterfaceMesh() first");
+  const std::int64_t unknown[8] = {0, 1, 1, 2, 2, 9, 9, 0};
+  EXPECT_EQ(fsi_set_interface_mesh(p, kCorners.data(), 4, unknown, 4, nullptr), FSI_ERROR_INPUT);
+  EXPECT_NE(std::string(fsi_last_error()).find("names node 9"), std::string::npos);
+  ASSERT_EQ(fsi_set_interface_mesh(p, kCorners.data(), 4, kSegments.data(), 4, nullptr), FSI_OK);
+  ASSERT_EQ(fsi_initialize(p), FSI_OK);
+  EXPECT_EQ(fsi_write_displacements(p, f, 7), FSI_ERROR_SIZE);
+  EXPECT_NE(std::string(fsi_last_error()).find("must hold 8"), std::string::npos);
+  double u[8] = {0, 0, 0, NAN, 0, 0, 0, 0};
+  EXPECT_EQ(fsi_write_displacements(p, u, 8), FSI_ERROR_VALUE);
+  EXPECT_NE(std::string(fsi_last_error()).find("node 1 component y is nan"), std::string::npos);
+  EXPECT_EQ(fsi_read_forces(p, f, 8), FSI_OK);
+  EXPECT_STREQ(fsi_last_error(), "");
+  EXPECT_EQ(fsi_finalize(p), FSI_OK);
+  EXPECT_EQ(fsi_finalize(p), FSI_ERROR_ORDER);
+  fsi_destroy(p);
+}
+
+/// The examples' spring plate for `windows` windows; its heave.
+double springPlate(fsi::InterfaceOptions o, int windows, int* maxIterations) {
+  fsi::Participant p(kCase, o);
+  p.setInterfaceMesh(kCorners, kSegments);
+  p.initialize();
+  std::vector<double> f(8), u(8, 0.0), v(8, 0.0);
+  // A light plate (0.3 kg/m, a tenth of the examples'; added mass ~8
+  // kg/m) on a stiff spring: explicit staggering is still stable at the
+  // fluid's dt, and the fixed point needs several sub-iterations.
+  const double m = 0.3, k = 2000.0, g = 9.81;
+  double y = 0.0, vy = 0.0, ySaved = 0.0, vSaved = 0.0;
+  *maxIterations = 0;
+  const double dt = p.fluidTimeStepSize();
+  for (int n = 0; n < windows;) {
+    if (p.requiresWritingCheckpoint()) ySaved = y, vSaved = vy;
+    p.readForces(f);
+    const double fy = f[1] + f[3] + f[5] + f[7];
+    const double w = std::sqrt(k / m), yeq = (fy - m * g) / k, d = y - yeq;
+    y = yeq + d * std::cos(w * dt) + (vy / w) * std::sin(w * dt);
+    vy = vy * std::cos(w * dt) - d * w * std::sin(w * dt);
+    for (int i = 1; i < 8; i += 2) u[i] = y, v[i] = vy;
+    p.writeDisplacements(u);
+    p.writeVelocities(v);
+    p.advance(dt);
+    if (p.requiresReadingCheckpoint()) {
+      y = ySaved, vy = vSaved;
+      continue;
+    }
+    *maxIterations = std::max(*maxIterations, p.iterations());
+    ++n;
+  }
+  return y;
+}
+
+// Implicit windows converge (the written displacements agree with those
+// the fluid saw to the tolerance) in a few sub-iterations, by both
+// schemes, to the same fixed point. (The explicit run is another time
+// discretisation, the loads lagging a step: on this light plate its heave
+// after 60 steps is some 10 % off the implicit one's, so it is not a
+// reference here.)
+TEST(Participant, ImplicitWindowsConverge) {
+  int itExplicit = 0, itAitken = 0, itIqn = 0;
+  fsi::InterfaceOptions o;
+  const double yExplicit = springPlate(o, 60, &itExplicit);
+  o.coupling = fsi::InterfaceOptions::Coupling::Aitken;
+  o.tolerance = 1e-6;
+  const double yAitken = springPlate(o, 60, &itAitken);
+  o.coupling = fsi::InterfaceOptions::Coupling::IqnIls;
+  const double yIqn = springPlate(o, 60, &itIqn);
+  EXPECT_EQ(itExplicit, 1);
+  EXPECT_GT(itAitken, 1);
+  EXPECT_LT(itAitken, o.max_iterations);
+  EXPECT_GT(itIqn, 1);
+  EXPECT_LT(itIqn, o.max_iterations);
+  ASSERT_GT(std::abs(yExplicit), 1e-6);
+  ASSERT_GT(std::abs(yAitken), 1e-6);
+  // The two implicit schemes solve the same fixed point: their heaves agree
+  // to the tolerance (1e-6 of the displacement, times a margin of 10).
+  EXPECT_NEAR(yIqn, yAitken, 1e-5 * std::abs(yAitken));
+}
+
+}  // namespace
