@@ -6,7 +6,7 @@ target_link_libraries(sphfsi_case
   PUBLIC sph_headers fsi::fsi
   PRIVATE sphfsi_options tomlplusplus::tomlplusplus fmt::fmt)
 
-add_executable(sphfsi main.cpp Run.cpp)
+add_executable(sphfsi main.cpp Run.cpp ExportLoads.cpp)
 target_link_libraries(sphfsi PRIVATE sphfsi_options sphfsi_case sph::sph fsi::fsi CLI11::CLI11 fmt::fmt)
 target_compile_definitions(sphfsi PRIVATE SPHFSI_VERSION="${PROJECT_VERSION}")
 

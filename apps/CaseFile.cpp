@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fsi/Error.hpp>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -50,6 +51,7 @@ class Reader : TomlReader {
   void readProbes(const Table& top, sph::CaseParams& p) const;
   void readBodies(const Table& top, Case& c) const;
   void readPetsc(const Table& top, Case& c) const;
+  void readLoadMeshes(const Table& top, Case& c) const;
   void checkGeometry(const Table& top, const Case& c) const;
   /// The DOF named by key `key` of `t` ("x", "y", "z", "rx", "ry", "rz").
   std::size_t dofIndex(const Table& t, std::string_view key, const toml::node& n) const;
@@ -363,6 +365,38 @@ void Reader::readBodies(const Table& top, Case& c) const {
   }
 }
 
+void Reader::readLoadMeshes(const Table& top, Case& c) const {
+  for (const Table& t : entries(top, "load_mesh")) {
+    checkKeys(t);
+    LoadMeshSpec m;
+    std::vector<std::string> taken;
+    for (const auto& other : c.load_meshes) taken.push_back(other.name);
+    m.name = uniqueName(t, "names the history loads/<name>_nodal.csv", taken, "load mesh name");
+    const auto body = string(t, "body");
+    if (!body) missing(t, "body", "the [[body]] whose loads the mesh receives");
+    std::string names;
+    m.body = c.bodies.size();
+    for (std::size_t k = 0; k < c.bodies.size(); ++k) {
+      if (c.bodies[k].name == *body) m.body = k;
+      names += (k ? ", " : "") + c.bodies[k].name;
+    }
+    if (m.body == c.bodies.size())
+      failKey(*t.get("body"), t.keyOf("body"),
+              fmt::format("no [[body]] is named \"{}\" ({})", escaped(*body),
+                          names.empty() ? "the case has none" : "bodies: " + names));
+    const auto file = string(t, "mesh");
+    if (!file) missing(t, "mesh", "the structural mesh file (.inp or .msh)");
+    std::filesystem::path path(*file);
+    if (path.is_relative()) path = std::filesystem::path(file_).parent_path() / path;
+    try {
+      m.mesh = fsi::readStructuralMesh(path.string(), dim_);
+    } catch (const fsi::Error& e) {
+      failKey(*t.get("mesh"), t.keyOf("mesh"), e.what());
+    }
+    c.load_meshes.push_back(std::move(m));
+  }
+}
+
 void Reader::readPetsc(const Table& top, Case& c) const {
   const Table t = subTable(top, "petsc");
   checkKeys(t);
@@ -388,6 +422,7 @@ Case Reader::read(const toml::table& top_table) {
   std::vector<std::string> names;
   for (const fsi::BodySpec& b : c.bodies) names.push_back(b.name);
   c.solids = readSolids(top, file_, dim_, p, names);
+  readLoadMeshes(top, c);
   readPetsc(top, c);
   checkGeometry(top, c);
   return c;

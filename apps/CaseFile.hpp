@@ -1,5 +1,6 @@
 #pragma once
 #include <fsi/Coupler.hpp>
+#include <fsi/StructuralMesh.hpp>
 #include <sph/Params.hpp>
 #include <stdexcept>
 #include <string>
@@ -11,12 +12,19 @@ class CaseError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+/// A [[load_mesh]]: a structural mesh receiving a body's loads.
+struct LoadMeshSpec {
+  std::string name;
+  std::size_t body = 0;  ///< index into Case::bodies
+  fsi::StructuralMesh mesh;
+};
 /// A whole case: the fluid, the rigid bodies ([[body]]), the elastic solids
-/// ([[solid]]) and PETSc options ([petsc]).
+/// ([[solid]]), the load meshes ([[load_mesh]]) and PETSc options ([petsc]).
 struct Case {
   sph::CaseParams fluid;
   std::vector<fsi::BodySpec> bodies;
   std::vector<fsi::SolidSpec> solids;
+  std::vector<LoadMeshSpec> load_meshes;
   std::string petsc_options;
 };
 /// Reads and validates a case file; throws CaseError (also if the file cannot be opened).

@@ -699,6 +699,61 @@ Each solid writes, during the run:
             "`dimension`"},
        },
        ""});
+  s.push_back(
+      {"load_mesh",
+       true,
+       "zero or more",
+       "the fluid's loads on a body as nodal forces on a structural mesh of it",
+       {
+           {"name",
+            T::String,
+            "",
+            "",
+            "`[A-Za-z0-9_]+`, unique; the history goes to `loads/<name>_nodal.csv` and `.h5`",
+            kAny,
+            {},
+            true},
+           {"mesh",
+            T::String,
+            "",
+            "",
+            "the body's structural mesh, in the case's coordinates and units (path relative to "
+            "the case file): a CalculiX/Abaqus `.inp` (its `*NODE` and `*ELEMENT` blocks: CPS3, "
+            "CPE3, CPS6, CPE6, CPS4, CPE4[R] in 2D; C3D4, C3D10, C3D8[R|I] in 3D) or a Gmsh "
+            "`.msh` (format 2.2 or 4.1, ASCII), node numbers kept",
+            kAny,
+            {},
+            true},
+           {"body",
+            T::String,
+            "",
+            "",
+            "the `[[body]]` whose loads it receives: held fixed, or moving (the mesh rides with "
+            "it)",
+            kAny,
+            {},
+            true},
+       },
+       R"(Each interface particle of the body is tied to nodes of the mesh's boundary
+(its nearest facet's corners and one corner on the inner side, with weights
+that reproduce the particle's position), and its fluid force goes to them
+with those weights: the nodal forces sum to the body's force, and their
+moment about any point is its moment, to round-off. Loads land on corner
+nodes of the boundary only.
+
+Written during the run, one row per output time (`output.probe_interval`,
+each the mean over the interval, like `loads/<body>.csv`):
+
+- `loads/<name>_nodal.csv` and `.h5`: `t`, the body's resultant `Fx, Fy,
+  Fz, Mx, My, Mz` (moment about its centre of mass), then `n<id>_x, n<id>_y`
+  (and `_z` in 3D) for each loaded node (its number in the mesh file) [N;
+  N/m in 2D]. Everything in the body's axes, which are the world's at
+  t = 0 (and always, for a fixed body), on the reference mesh.
+
+`sphfsi export-loads RUN --mesh MESH --format calculix` turns the history
+into a CalculiX input fragment (`*AMPLITUDE` and `*CLOAD` per node and
+direction; `--time T` for one instant as plain `*CLOAD`, for a static
+step); see [the coupling API page](coupling-api.md#loads-for-other-tools).)"});
   s.push_back({"petsc",
                false,
                "",

@@ -10,6 +10,7 @@
 #include <fsi/Coupler.hpp>
 #include <fsi/Error.hpp>
 #include <fsi/LoadsH5.hpp>
+#include <fsi/NodalLoads.hpp>
 #include <fsi/SolidFrames.hpp>
 #include <memory>
 #include <sph/Error.hpp>
@@ -194,6 +195,75 @@ class SolidOutput {
   std::vector<std::unique_ptr<sph::io::CsvWriter>> probes_;
 };
 
+/// Per [[load_mesh]]: loads/<name>_nodal.csv and .h5, the body's loads as
+/// nodal forces on the mesh (fsi::NodalLoads), one row per sample: the
+/// mean over the interval since the last, stamped at its middle, like the
+/// body's loads file (the first row, t = 0, the initial loads).
+template <int D>
+class NodalOutput {
+ public:
+  /// Ties the bodies' particles to the meshes: fails (before anything is
+  /// written) when a mesh is not its body's.
+  NodalOutput(const fsi::Coupler<D>& c, const std::vector<LoadMeshSpec>& specs, double dp)
+      : c_(c), specs_(specs) {
+    for (const LoadMeshSpec& s : specs) {
+      const fsi::BodySpec& b = c.spec(s.body);
+      loads_.emplace_back(s.mesh, c.structure(s.body).referencePoints(), c.body(s.body).position(),
+                          dp, b.layers, "load mesh '" + s.name + "'");
+    }
+  }
+  void open(const std::filesystem::path& dir) {
+    for (std::size_t k = 0; k < specs_.size(); ++k) {
+      std::vector<std::string> cols{"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+      for (std::size_t a : loads_[k].nodes())
+        for (int d = 0; d < D; ++d)
+          cols.push_back(fmt::format("n{}_{}", specs_[k].mesh.ids[a], "xyz"[d]));
+      const std::string base = specs_[k].name + "_nodal";
+      csv_.push_back(std::make_unique<sph::io::CsvWriter>(dir / "loads" / (base + ".csv"), cols));
+      h5_.push_back(
+          std::make_unique<fsi::LoadsH5>((dir / "loads" / (base + ".h5")).string(), cols));
+      std::filesystem::path mesh = std::filesystem::absolute(specs_[k].mesh.path);
+      std::FILE* f = std::fopen((dir / "loads" / (base + ".mesh")).string().c_str(), "w");
+      if (f) {
+        fmt::print(f, "{}\n", mesh.lexically_normal().string());
+        std::fclose(f);
+      }
+    }
+  }
+  const std::vector<fsi::NodalLoads>& loads() const { return loads_; }
+  void accumulate(double dt) {
+    for (std::size_t k = 0; k < specs_.size(); ++k) {
+      const std::size_t b = specs_[k].body;
+      loads_[k].add(c_.interfaceLoads(b), c_.loads(b), c_.body(b).orientation(), dt);
+    }
+  }
+  void sample() {
+    for (std::size_t k = 0; k < specs_.size(); ++k) {
+      fsi::NodalLoads& L = loads_[k];
+      double t = c_.time() - 0.5 * L.span();
+      if (!(L.span() > 0.0)) {  // the initial loads
+        accumulate(1.0);
+        t = c_.time();
+      }
+      std::vector<double> nodal;
+      std::array<double, 6> total{};
+      L.mean(nodal, total);
+      L.reset();
+      std::vector<double> row(total.begin(), total.end());
+      row.insert(row.end(), nodal.begin(), nodal.end());
+      csv_[k]->row(t, row);
+      h5_[k]->append(t, row);
+    }
+  }
+
+ private:
+  const fsi::Coupler<D>& c_;
+  const std::vector<LoadMeshSpec>& specs_;
+  std::vector<fsi::NodalLoads> loads_;
+  std::vector<std::unique_ptr<sph::io::CsvWriter>> csv_;
+  std::vector<std::unique_ptr<fsi::LoadsH5>> h5_;
+};
+
 const char* materialName(fsi::MaterialParams::Model m) {
   switch (m) {
     case fsi::MaterialParams::Model::NeoHookean:
@@ -244,6 +314,13 @@ void runD(const Case& cs, const RunOptions& opt) {
         coupler.structureParticles(coupler.bodyCount() + k), couplingName(s.spec().coupling),
         s.solid().params().options_prefix);
   }
+  NodalOutput<D> nodal(coupler, cs.load_meshes, params.numerics.spacing);
+  for (std::size_t k = 0; k < cs.load_meshes.size(); ++k) {
+    const LoadMeshSpec& m = cs.load_meshes[k];
+    fmt::print("loads     '{}': body '{}''s loads on {} nodes of {} ({} {} elements)\n", m.name,
+               cs.bodies[m.body].name, nodal.loads()[k].nodes().size(), m.mesh.path,
+               m.mesh.elementCount(), fsi::elementName(m.mesh.type));
+  }
   std::fflush(stdout);
   const double mass0 = sim.diagnostics().fluid_mass;
 
@@ -260,6 +337,7 @@ void runD(const Case& cs, const RunOptions& opt) {
                              "lost_boundary", "boundary_gap", "penetrations"});
   BodyOutput<D> bodies(coupler, opt.output);
   SolidOutput<D> solids(coupler, opt.output);
+  nodal.open(opt.output);
   auto writeFrame = [&]() {
     frames.write(sim);
     solids.frame(frames);
@@ -269,6 +347,7 @@ void runD(const Case& cs, const RunOptions& opt) {
     lastSample = sim.time();
     bodies.sample();
     solids.sample();
+    nodal.sample();
     if (probes) probes->row(sim.time(), sph::evaluateProbes(sim));
     const auto dg = sim.diagnostics();
     energy.row(sim.time(),
@@ -304,6 +383,7 @@ void runD(const Case& cs, const RunOptions& opt) {
           sim.time(), dt));
     coupler.step();
     bodies.accumulate(dt);
+    nodal.accumulate(dt);
     iterationSum += coupler.iterations();
     intervalIterations += coupler.iterations();
     ++intervalSteps;

@@ -3,6 +3,7 @@
 //   sphfsi run CASE.toml [--output DIR] [--threads N]
 //   sphfsi check CASE.toml
 //   sphfsi bench CASE.toml [--steps N] [--repeat R] [--threads 1,2] [--spacing DP ...]
+//   sphfsi export-loads RUN --mesh MESH --format calculix [--time T] [--name N] [-o FILE]
 //
 // Exit codes: 0 success, 1 command-line error, 2 bad case file, 3 run failed.
 #include <fmt/format.h>
@@ -15,6 +16,7 @@
 #include <string>
 
 #include "CaseFile.hpp"
+#include "ExportLoads.hpp"
 #include "Run.hpp"
 
 namespace {
@@ -65,12 +67,43 @@ int main(int argc, char** argv) {
                    "particle spacings to time (default: the case's)")
       ->delimiter(',');
 
+  sphfsi::app::ExportOptions exportOpt;
+  auto* exportLoads = app.add_subcommand(
+      "export-loads", "write a run's nodal load history ([[load_mesh]]) as a CalculiX fragment");
+  exportLoads->add_option("run", exportOpt.run, "the run's output folder")->required();
+  exportLoads
+      ->add_option("--mesh", exportOpt.mesh,
+                   "the structural mesh of the [[load_mesh]] (.inp, .msh)")
+      ->required();
+  exportLoads->add_option("--format", exportOpt.format, "calculix")
+      ->check(CLI::IsMember({"calculix"}));
+  exportLoads->add_option("--name", exportOpt.name, "the [[load_mesh]] (default: the mesh's)");
+  exportLoads
+      ->add_option("--time", exportOpt.time,
+                   "one output time, as plain *CLOAD for a static step (default: the whole "
+                   "history as *AMPLITUDE)")
+      ->check(CLI::NonNegativeNumber);
+  exportLoads->add_option("-o,--output", exportOpt.output,
+                          "output file (default RUN/loads/<name>_calculix.inp)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 1;
   }
 
+  if (*exportLoads) {
+    try {
+      sphfsi::app::exportLoads(exportOpt);
+      return 0;
+    } catch (const sphfsi::app::CaseError& e) {
+      fmt::print(stderr, "{}\n", e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "export-loads: error: {}\n", e.what());
+      return 3;
+    }
+  }
   try {
     const sphfsi::app::Case c = load(casePath);
     const sph::CaseParams& params = c.fluid;

@@ -13,7 +13,9 @@ set(FSI_SOURCES
   src/ElasticStructure.cpp
   src/io/SolidFrames.cpp
   src/external/SurfaceMesh.cpp
-  src/external/ExternalStructure.cpp)
+  src/external/ExternalStructure.cpp
+  src/loads/StructuralMesh.cpp
+  src/loads/NodalLoads.cpp)
 add_library(fsi STATIC ${FSI_SOURCES})
 add_library(fsi::fsi ALIAS fsi)
 target_include_directories(fsi PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

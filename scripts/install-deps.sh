@@ -3,7 +3,7 @@
 # needs root, or sudo). The list is the one DESIGN.md gives for this stage.
 set -euo pipefail
 packages=(g++ gfortran make cmake pkg-config clang-format git libgtest-dev libvtk9-dev libtomlplusplus-dev libcli11-dev libfmt-dev
-          libpetsc-real-dev libhdf5-openmpi-dev libeigen3-dev
+          libpetsc-real-dev libhdf5-openmpi-dev libeigen3-dev calculix-ccx
           python3-matplotlib python3-numpy)
 missing=()
 for p in "${packages[@]}"; do

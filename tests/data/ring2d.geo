@@ -1,6 +1,8 @@
 // A quarter of an annulus (inner radius 0.1 m, outer 0.15 m): a curved
 // wetted surface for the interface-mapping tests (tests/unit/test_solid_mapping.cpp).
 // Regenerate ring2d.msh with:  gmsh -2 -format msh22 ring2d.geo -o ring2d.msh
+// (and ring2d_v41.msh, the same in format 4.1, for tests/unit/test_structural_mesh.cpp:
+//  gmsh -2 -format msh41 ring2d.geo -o ring2d_v41.msh)
 lc = 0.012;
 Point(1) = {0, 0, 0, lc};
 Point(2) = {0.10, 0, 0, lc};

@@ -3,7 +3,8 @@ add_executable(sph_integration_tests
   test_dambreak3d.cpp
   test_cli_run.cpp
   test_bodies.cpp
-  test_solids.cpp)
+  test_solids.cpp
+  test_load_export.cpp)
 target_include_directories(sph_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(sph_integration_tests PRIVATE
   sphfsi_options sph::sph fsi::fsi sphfsi_case GTest::gtest_main VTK::IOXML VTK::CommonDataModel)
@@ -22,8 +23,9 @@ set(bad_syntax_error "syntax_error.toml:12:10: error:")
 set(bad_missing_key "missing_key.toml:10:1: error: missing key 'numerics.end_time'")
 set(bad_solid_bad_mesh "solid_bad_mesh.toml:15:8: error: key 'solid[0].mesh': mesh file")
 set(bad_solid_unknown_group "solid_unknown_group.toml:22:12: error: key 'solid[0].clamped': the mesh has no boundary group")
+set(bad_load_mesh_unknown_body "load_mesh_unknown_body.toml:47:8: error: key 'load_mesh[0].body': no [[body]] is named \"plank\"")
 foreach(name unknown_key wrong_type out_of_range syntax_error missing_key solid_bad_mesh
-        solid_unknown_group)
+        solid_unknown_group load_mesh_unknown_body)
   add_test(NAME cli.bad_input.${name}
     COMMAND ${CMAKE_COMMAND}
       -DSPHFSI=$<TARGET_FILE:sphfsi>

@@ -116,6 +116,8 @@ class Coupler {
   /// Resultant loads from the last rate evaluation (the ones the next
   /// advance uses), moments about the structure's loadReference().
   const BodyLoads& loads(std::size_t k) const { return loads_[k]; }
+  /// The fluid's forces on structure k's points from the last evaluation.
+  const InterfaceLoads& interfaceLoads(std::size_t k) const { return exchange_[k]; }
   /// The structure's interface points (its particles in the fluid at the start).
   std::size_t structureParticles(std::size_t k) const {
     return structures_[k]->referencePoints().size();

@@ -24,4 +24,9 @@ class LoadsH5 {
   std::unique_ptr<Impl> impl_;
 };
 
+/// Reads a file LoadsH5 wrote: its column names (`t` first) and rows.
+/// Throws fsi::Error naming the file when it is not one.
+void readLoadsH5(const std::string& path, std::vector<std::string>& columns,
+                 std::vector<std::vector<double>>& rows);
+
 }  // namespace fsi

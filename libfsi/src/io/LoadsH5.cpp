@@ -70,4 +70,59 @@ void LoadsH5::append(double t, const std::vector<double>& values) {
   ++I.rows;
 }
 
+void readLoadsH5(const std::string& path, std::vector<std::string>& columns,
+                 std::vector<std::vector<double>>& rows) {
+  auto fail = [&](const char* what) {
+    throw Error(path + ": error: not a load history written by sphfsi (" + what + ")");
+  };
+  H5E_auto2_t handler = nullptr;
+  void* data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &handler, &data);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported here, not printed
+  struct Restore {
+    H5E_auto2_t h;
+    void* d;
+    ~Restore() { H5Eset_auto2(H5E_DEFAULT, h, d); }
+  } restore{handler, data};
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0) fail("cannot open it as HDF5");
+  const hid_t dset = H5Dopen2(file, "loads", H5P_DEFAULT);
+  if (dset < 0) {
+    H5Fclose(file);
+    fail("no dataset 'loads'");
+  }
+  const hid_t space = H5Dget_space(dset);
+  hsize_t dims[2] = {0, 0};
+  const bool twoD = H5Sget_simple_extent_ndims(space) == 2;
+  if (twoD) H5Sget_simple_extent_dims(space, dims, nullptr);
+  H5Sclose(space);
+  std::vector<double> all(dims[0] * dims[1]);
+  const bool read = twoD && (all.empty() || H5Dread(dset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
+                                                    H5P_DEFAULT, all.data()) >= 0);
+  std::string names;
+  const hid_t attr = H5Aopen(dset, "columns", H5P_DEFAULT);
+  if (attr >= 0) {
+    const hid_t type = H5Aget_type(attr);
+    names.resize(H5Tget_size(type));
+    H5Aread(attr, type, names.data());
+    H5Tclose(type);
+    H5Aclose(attr);
+  }
+  H5Dclose(dset);
+  H5Fclose(file);
+  if (!read) fail("the dataset 'loads' cannot be read as a table of numbers");
+  columns.clear();
+  std::size_t start = 0;
+  while (start <= names.size()) {
+    const std::size_t comma = names.find(',', start);
+    columns.push_back(names.substr(start, comma == std::string::npos ? comma : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (columns.size() != dims[1] || columns.front() != "t") fail("its columns attribute");
+  rows.assign(dims[0], std::vector<double>(dims[1]));
+  for (hsize_t r = 0; r < dims[0]; ++r)
+    for (hsize_t c = 0; c < dims[1]; ++c) rows[r][c] = all[r * dims[1] + c];
+}
+
 }  // namespace fsi

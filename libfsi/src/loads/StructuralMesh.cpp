@@ -1,0 +1,348 @@
+#include <algorithm>
+#include <cctype>
+#include <fsi/Error.hpp>
+#include <fsi/StructuralMesh.hpp>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+namespace fsi {
+
+namespace {
+
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
+}
+
+/// Comma-separated fields (an .inp data line).
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string f;
+  while (std::getline(ss, f, ',')) out.push_back(trim(f));
+  if (!out.empty() && out.back().empty()) out.pop_back();
+  return out;
+}
+
+struct Fail {
+  std::string path;
+  [[noreturn]] void operator()(std::size_t line, const std::string& what) const {
+    throw Error(path + ":" + std::to_string(line) + ": error: " + what);
+  }
+};
+
+/// The element type of an .inp TYPE, or false.
+bool inpType(const std::string& t, int dim, ElementType& out) {
+  static const std::map<std::string, ElementType> two{
+      {"CPS3", ElementType::Tri3},   {"CPE3", ElementType::Tri3},  {"CPS6", ElementType::Tri6},
+      {"CPE6", ElementType::Tri6},   {"CPS4", ElementType::Quad4}, {"CPE4", ElementType::Quad4},
+      {"CPS4R", ElementType::Quad4}, {"CPE4R", ElementType::Quad4}};
+  static const std::map<std::string, ElementType> three{{"C3D4", ElementType::Tet4},
+                                                        {"C3D10", ElementType::Tet10},
+                                                        {"C3D8", ElementType::Hex8},
+                                                        {"C3D8R", ElementType::Hex8},
+                                                        {"C3D8I", ElementType::Hex8}};
+  const auto& m = dim == 2 ? two : three;
+  const auto it = m.find(t);
+  if (it == m.end()) return false;
+  out = it->second;
+  return true;
+}
+
+/// Node ids -> indices, and the elements' connectivity in indices.
+struct Builder {
+  StructuralMesh m;
+  std::unordered_map<std::int64_t, std::size_t> index;
+  std::vector<std::int64_t> elementIds;  ///< node ids, elementNodes(type) each
+  std::vector<std::size_t> elementLine;
+  bool typed = false;
+
+  void node(std::int64_t id, const Vec3& x, std::size_t line, const Fail& fail) {
+    if (!index.emplace(id, m.nodes.size()).second)
+      fail(line, "node " + std::to_string(id) + " is defined twice");
+    m.ids.push_back(id);
+    m.nodes.push_back(x);
+  }
+  void setType(ElementType t, std::size_t line, const Fail& fail) {
+    if (typed && t != m.type)
+      fail(line, std::string("a second element type (") + elementName(t) + " after " +
+                     elementName(m.type) + "): the loads mesh takes one type");
+    m.type = t;
+    typed = true;
+  }
+  void finish(const Fail& fail) {
+    if (!typed || elementIds.empty()) fail(0, "no elements of dimension " + std::to_string(m.dim));
+    const std::size_t per = static_cast<std::size_t>(elementNodes(m.type));
+    for (std::size_t i = 0; i < elementIds.size(); ++i) {
+      const auto it = index.find(elementIds[i]);
+      if (it == index.end())
+        fail(elementLine[i / per], "an element names node " + std::to_string(elementIds[i]) +
+                                       ", which no node block defines");
+      m.connectivity.push_back(it->second);
+    }
+  }
+};
+
+StructuralMesh readInp(const std::string& path, int dim) {
+  std::ifstream in(path);
+  const Fail fail{path};
+  if (!in) throw Error(path + ": error: cannot open the mesh file");
+  Builder b;
+  b.m.dim = dim;
+  enum class Block { None, Node, Element, Skip } block = Block::None;
+  std::string raw;
+  std::size_t lineNo = 0;
+  std::vector<std::string> pending;  // an element's entries over continuation lines
+  std::size_t per = 0, pendingLine = 0;
+  while (std::getline(in, raw)) {
+    ++lineNo;
+    const std::string line = trim(raw);
+    if (line.empty() || line.rfind("**", 0) == 0) continue;
+    if (line[0] == '*') {
+      const std::vector<std::string> f = fields(upper(line));
+      if (f[0] == "*NODE") {
+        block = Block::Node;
+      } else if (f[0] == "*ELEMENT") {
+        std::string type;
+        for (const std::string& p : f)
+          if (p.rfind("TYPE=", 0) == 0) type = trim(p.substr(5));
+        ElementType t{};
+        if (inpType(type, dim, t)) {
+          b.setType(t, lineNo, fail);
+          per = static_cast<std::size_t>(elementNodes(t));
+          block = Block::Element;
+        } else {
+          block = Block::Skip;  // another dimension's elements, or springs, masses...
+          if (type.rfind(dim == 2 ? "CP" : "C3D", 0) == 0)
+            fail(lineNo,
+                 "element type " + type + " is not supported (" +
+                     (dim == 2 ? "CPS3/CPE3, CPS6/CPE6, CPS4/CPE4[R]" : "C3D4, C3D10, C3D8[R|I]") +
+                     ")");
+        }
+      } else {
+        block = Block::Skip;
+      }
+      continue;
+    }
+    if (block == Block::Node) {
+      const std::vector<std::string> f = fields(line);
+      if (f.size() < static_cast<std::size_t>(dim) + 1)
+        fail(lineNo, "a node line needs its number and " + std::to_string(dim) + " coordinates");
+      Vec3 x{};
+      try {
+        for (int d = 0; d < dim; ++d) x[d] = std::stod(f[static_cast<std::size_t>(d) + 1]);
+        b.node(std::stoll(f[0]), x, lineNo, fail);
+      } catch (const std::logic_error&) {
+        fail(lineNo, "a node line must be numbers: \"" + line + "\"");
+      }
+    } else if (block == Block::Element) {
+      if (pending.empty()) pendingLine = lineNo;
+      for (const std::string& e : fields(line)) pending.push_back(e);
+      if (pending.size() < per + 1) continue;  // continued on the next line
+      if (pending.size() > per + 1)
+        fail(lineNo, "an element line has " + std::to_string(pending.size() - 1) +
+                         " nodes; its type has " + std::to_string(per));
+      try {
+        for (std::size_t j = 1; j <= per; ++j) {
+          b.elementIds.push_back(std::stoll(pending[j]));
+          b.elementLine.push_back(pendingLine);
+        }
+      } catch (const std::logic_error&) {
+        fail(lineNo, "an element line must be numbers");
+      }
+      pending.clear();
+    }
+  }
+  b.finish(fail);
+  return b.m;
+}
+
+StructuralMesh readMsh(const std::string& path, int dim) {
+  std::ifstream in(path);
+  const Fail fail{path};
+  if (!in) throw Error(path + ": error: cannot open the mesh file");
+  Builder b;
+  b.m.dim = dim;
+  std::string line;
+  std::size_t lineNo = 0;
+  auto next = [&]() -> std::string {
+    if (!std::getline(in, line)) fail(lineNo, "the file ends inside a section");
+    ++lineNo;
+    return trim(line);
+  };
+  // Gmsh element types: Tri3 2, Tri6 9, Quad4 3, Tet4 4, Tet10 11, Hex8 5.
+  static const std::map<int, std::pair<int, ElementType>> gmsh{
+      {2, {2, ElementType::Tri3}}, {9, {2, ElementType::Tri6}},   {3, {2, ElementType::Quad4}},
+      {4, {3, ElementType::Tet4}}, {11, {3, ElementType::Tet10}}, {5, {3, ElementType::Hex8}}};
+  bool format = false, legacy = false;
+  auto element = [&](std::vector<std::int64_t>& ns) {
+    if (ns.size() != static_cast<std::size_t>(elementNodes(b.m.type)))
+      fail(lineNo, "an element has " + std::to_string(ns.size()) + " nodes");
+    if (b.m.type == ElementType::Tet10) std::swap(ns[8], ns[9]);  // Gmsh: 30, 32, 31
+    for (std::int64_t x : ns) {
+      b.elementIds.push_back(x);
+      b.elementLine.push_back(lineNo);
+    }
+  };
+  while (std::getline(in, line)) {
+    ++lineNo;
+    const std::string s = trim(line);
+    if (s == "$MeshFormat") {
+      std::istringstream f(next());
+      double version = 0;
+      int binary = 0;
+      f >> version >> binary;
+      if (version < 2.0 || version >= 5.0 || binary != 0)
+        fail(lineNo, "Gmsh formats 2.2 and 4.1 ASCII are read; this file is " +
+                         std::to_string(version) + (binary ? " binary" : ""));
+      format = true;
+      legacy = version < 3.0;
+    } else if (legacy && s == "$Nodes") {
+      const std::size_t n = std::stoul(next());
+      for (std::size_t j = 0; j < n; ++j) {
+        std::istringstream c(next());
+        std::int64_t tag = 0;
+        Vec3 x{};
+        c >> tag >> x[0] >> x[1] >> x[2];
+        if (dim == 2) x[2] = 0.0;
+        b.node(tag, x, lineNo, fail);
+      }
+    } else if (legacy && s == "$Elements") {
+      const std::size_t n = std::stoul(next());
+      for (std::size_t j = 0; j < n; ++j) {
+        std::istringstream e(next());
+        std::int64_t id = 0, v = 0;
+        int type = 0, ntags = 0;
+        e >> id >> type >> ntags;
+        for (int k = 0; k < ntags; ++k) e >> v;
+        const auto it = gmsh.find(type);
+        if (it == gmsh.end() || it->second.first != dim) continue;  // lower-dimensional
+        b.setType(it->second.second, lineNo, fail);
+        std::vector<std::int64_t> ns;
+        while (e >> v) ns.push_back(v);
+        element(ns);
+      }
+    } else if (s == "$Nodes") {
+      std::istringstream h(next());
+      std::size_t blocks = 0;
+      h >> blocks;
+      for (std::size_t k = 0; k < blocks; ++k) {
+        std::istringstream bh(next());
+        int edim = 0, tag = 0, param = 0;
+        std::size_t n = 0;
+        bh >> edim >> tag >> param >> n;
+        std::vector<std::int64_t> tags(n);
+        for (auto& t : tags) t = std::stoll(next());
+        for (std::size_t j = 0; j < n; ++j) {
+          std::istringstream c(next());
+          Vec3 x{};
+          c >> x[0] >> x[1] >> x[2];
+          if (dim == 2) x[2] = 0.0;
+          b.node(tags[j], x, lineNo, fail);
+        }
+      }
+    } else if (s == "$Elements") {
+      std::istringstream h(next());
+      std::size_t blocks = 0;
+      h >> blocks;
+      for (std::size_t k = 0; k < blocks; ++k) {
+        std::istringstream bh(next());
+        int edim = 0, tag = 0, type = 0;
+        std::size_t n = 0;
+        bh >> edim >> tag >> type >> n;
+        const auto it = gmsh.find(type);
+        const bool take = edim == dim;
+        if (take && (it == gmsh.end() || it->second.first != dim))
+          fail(lineNo, "Gmsh element type " + std::to_string(type) + " is not supported");
+        if (take) b.setType(it->second.second, lineNo, fail);
+        for (std::size_t j = 0; j < n; ++j) {
+          std::istringstream e(next());
+          if (!take) continue;
+          std::int64_t id = 0, v = 0;
+          e >> id;
+          std::vector<std::int64_t> ns;
+          while (e >> v) ns.push_back(v);
+          element(ns);
+        }
+      }
+    }
+  }
+  if (!format) fail(lineNo, "no $MeshFormat section: not a Gmsh .msh file");
+  b.finish(fail);
+  return b.m;
+}
+
+/// The element's boundary faces by local corner numbers (positive
+/// orientation: outward normals), quads as two triangles.
+std::vector<std::vector<int>> faces(ElementType t) {
+  switch (t) {
+    case ElementType::Tri3:
+    case ElementType::Tri6:
+      return {{0, 1}, {1, 2}, {2, 0}};
+    case ElementType::Quad4:
+    case ElementType::Quad9:
+      return {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+    case ElementType::Tet4:
+    case ElementType::Tet10:
+      return {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+    default:
+      return {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  }
+}
+
+}  // namespace
+
+StructuralMesh readStructuralMesh(const std::string& path, int dim) {
+  const std::string ext = upper(path.size() > 4 ? path.substr(path.size() - 4) : "");
+  StructuralMesh m;
+  if (ext == ".INP")
+    m = readInp(path, dim);
+  else if (ext == ".MSH")
+    m = readMsh(path, dim);
+  else
+    throw Error(path + ": error: a structural mesh is a CalculiX/Abaqus .inp or a Gmsh .msh file");
+  m.path = path;
+  // Boundary faces: those no other element shares.
+  std::map<std::vector<std::size_t>, std::pair<int, std::vector<std::size_t>>> count;
+  const std::size_t per = static_cast<std::size_t>(elementNodes(m.type));
+  for (std::size_t e = 0; e < m.elementCount(); ++e)
+    for (const auto& f : faces(m.type)) {
+      std::vector<std::size_t> nodes;
+      for (int j : f) nodes.push_back(m.connectivity[e * per + static_cast<std::size_t>(j)]);
+      std::vector<std::size_t> key = nodes;
+      std::sort(key.begin(), key.end());
+      auto& c = count[key];
+      ++c.first;
+      c.second = nodes;
+    }
+  for (const auto& [key, c] : count) {
+    if (c.first != 1) continue;
+    const auto& f = c.second;
+    if (dim == 2) {
+      m.surface.push_back({f[0], f[1], 0});
+    } else {
+      m.surface.push_back({f[0], f[1], f[2]});
+      if (f.size() == 4) m.surface.push_back({f[0], f[2], f[3]});
+    }
+  }
+  return m;
+}
+
+SolidMesh solidMesh(const StructuralMesh& m) {
+  SolidMesh s;
+  s.dim = m.dim;
+  s.type = m.type;
+  s.nodes = m.nodes;
+  s.connectivity = m.connectivity;
+  return s;
+}
+
+}  // namespace fsi
