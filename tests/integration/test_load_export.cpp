@@ -142,8 +142,8 @@ double ownDeflection(const History& h, std::size_t row) {
 }
 
 // ccx runs the exported decks: one instant in a static step, and the whole
-// history as amplitudes over the step's total time (the same instant at its
-// end); its mid-span deflection is the project's solver's within 5 %
+// history as amplitudes over a static step's total time (the same instant
+// at its end) and over a dynamic step; its mid-span deflection is the project's solver's within 5 %
 // (same mesh, same quadratic triangles: they differ only by ccx's plane
 // strain expansion into wedges).
 TEST_F(LoadExport, CalculixRunsTheExportedDeckAndAgreesWithTheOwnSolver) {
@@ -162,23 +162,30 @@ TEST_F(LoadExport, CalculixRunsTheExportedDeckAndAgreesWithTheOwnSolver) {
   ASSERT_EQ(run(exe + " export-loads " + out_.string() + " --mesh " + mesh +
                 " --format calculix -o " + (dir / "history_loads.inp").string() + " > /dev/null"),
             0);
-  auto deck = [&](const std::string& job, const std::string& loads, const std::string& step) {
+  auto deck = [&](const std::string& job, const std::string& loads, const std::string& step,
+                  const std::string& procedure) {
     std::ofstream d(dir / (job + ".inp"));
     d << "*INCLUDE, INPUT=" << mesh << "\n*MATERIAL, NAME=EL\n*ELASTIC\n"
-      << kE << ", " << kNu << "\n*SOLID SECTION, ELSET=EALL, MATERIAL=EL\n1.\n"
-      << "*BOUNDARY\nXMIN, 1, 2\nXMAX, 1, 2\n*STEP\n*STATIC\n"
+      << kE << ", " << kNu << "\n*DENSITY\n1000.\n*SOLID SECTION, ELSET=EALL, MATERIAL=EL\n1.\n"
+      << "*BOUNDARY\nXMIN, 1, 2\nXMAX, 1, 2\n*STEP\n"
+      << procedure << "\n"
       << step << "*INCLUDE, INPUT=" << (dir / loads).string()
       << "\n*NODE PRINT, NSET=MID\nU\n*END STEP\n";
   };
-  deck("static", "static_loads.inp", "");
+  deck("static", "static_loads.inp", "", "*STATIC");
   // Increments of 0.02 s to the last output time: the amplitudes' value there.
-  deck("history", "history_loads.inp", "0.02, " + std::to_string(tLast) + ", 1e-6, 0.02\n");
-  for (const char* job : {"static", "history"})
+  deck("history", "history_loads.inp", "0.02, " + std::to_string(tLast) + ", 1e-6, 0.02\n",
+       "*STATIC");
+  // And the history in a dynamic step (ccx accepts it; the plate's
+  // response is not compared: the fluid saw a rigid plate).
+  deck("dynamic", "history_loads.inp", "0.001, " + std::to_string(tLast) + "\n", "*DYNAMIC");
+  for (const char* job : {"static", "history", "dynamic"})
     ASSERT_EQ(run("cd " + dir.string() + " && ccx -i " + job + " > " + job + ".log 2>&1"), 0)
         << "ccx failed: see " << (dir / (std::string(job) + ".log")).string();
   const auto us = ccxDisplacements(dir / "static.dat");
   const auto uh = ccxDisplacements(dir / "history.dat");
   ASSERT_TRUE(us.count(kMidNode) && uh.count(kMidNode));
+  EXPECT_TRUE(ccxDisplacements(dir / "dynamic.dat").count(kMidNode));
   const double own = ownDeflection(h, h.rows.size() - 1);
   const double ccx = us.at(kMidNode)[1];
   ASSERT_GT(std::abs(own), 1e-7);  // the buoyancy lifts it by ~5e-6 m

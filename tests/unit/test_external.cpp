@@ -149,6 +149,52 @@ TEST(ExternalStructure, ParticlesOfABoxAreTheRigidBodys) {
   }
 }
 
+// A window of the external structure: the nodes move linearly in time from
+// the state at its start to the one written for its end, and the loads of
+// its fluid steps average by their dt (impulse kept); a one-step window
+// gives its step's loads as they are.
+TEST(ExternalStructure, SubcycledWindowMeansTheImpulse) {
+  fsi::ExternalStructure s("plate", rectangle(0.15, 0.06, 0.25, 0.12), 0.005, 3);
+  const std::size_t n = s.referencePoints().size();
+  fsi::InterfaceLoads L;
+  for (std::size_t k = 0; k < n; ++k) {
+    L.point.push_back(k);
+    L.position.push_back(s.referencePoints()[k]);
+    L.pressure.push_back({0.0, 1.0, 0.0});
+    L.viscous.push_back({0.5, 0.0, 0.0});
+  }
+  s.setLoads(L);  // the initial loads (no step yet)
+  for (auto& u : s.endDisplacement()) u = {0.0, 0.004, 0.0};
+  s.beginWindow(1.0);
+  s.advance(0.25);
+  fsi::InterfaceState st;
+  s.interfaceState(st);
+  for (std::size_t k = 0; k < n; ++k)  // a quarter of the way
+    EXPECT_NEAR(st.position[k][1], s.referencePoints()[k][1] + 0.001, 1e-16);
+  s.setLoads(L);  // the step's loads: 1 N up, 0.5 N along x per particle
+  for (auto& f : L.pressure) f = {0.0, 3.0, 0.0};
+  s.advance(0.75);
+  s.setLoads(L);
+  s.endWindow();
+  double fx = 0.0, fy = 0.0;
+  for (const Vec3& f : s.nodalForces()) fx += f[0], fy += f[1];
+  const double N = static_cast<double>(n);
+  // Mean: 0.25 * 1 + 0.75 * 3 = 2.5 N per particle up, 0.5 N along x.
+  EXPECT_NEAR(fy, 2.5 * N, 1e-12 * N);
+  EXPECT_NEAR(fx, 0.5 * N, 1e-12 * N);
+  EXPECT_EQ(s.time(), 1.0);
+  s.interfaceState(st);
+  EXPECT_NEAR(st.position[0][1], s.referencePoints()[0][1] + 0.004, 1e-16);
+  // One step: its loads as they are.
+  s.beginWindow(0.5);
+  s.advance(0.5);
+  s.setLoads(L);
+  s.endWindow();
+  fy = 0.0;
+  for (const Vec3& f : s.nodalForces()) fy += f[1];
+  EXPECT_NEAR(fy, 3.0 * N, 1e-12 * N);
+}
+
 // The external structure as the coupler sees it, driven by the spring
 // model of the examples (examples/spring_plate_cpp.cpp), against the same
 // plate as sphfsi's own rigid body on its spring: the same particles, the

@@ -118,6 +118,27 @@ TEST(CApi, ErrorCodesAndMessages) {
   fsi_destroy(p);
 }
 
+// advance(dt) longer than the fluid's step: the fluid sub-cycles (its
+// steps, at most its stable dt each, land on the window's end exactly),
+// and the forces read are finite means (the mean itself is checked on
+// ExternalStructure.SubcycledWindowMeansTheImpulse).
+TEST(Participant, LongWindowsSubcycleTheFluid) {
+  fsi::Participant p(kCase);
+  p.setInterfaceMesh(kCorners, kSegments);
+  p.initialize();
+  const double t0 = p.time(), dt = 3.5 * p.fluidTimeStepSize();
+  p.advance(dt);
+  EXPECT_EQ(p.time(), t0 + dt);
+  std::vector<double> f(8);
+  p.readForces(f);
+  double fy = 0.0;
+  for (int i = 1; i < 8; i += 2) fy += f[i];
+  // Still water on a plate 0.1 x 0.06 m at rest: the buoyancy, 58.9 N/m,
+  // to within the start's pressure transient (the fluid released at
+  // uniform density), here under 50 %.
+  EXPECT_NEAR(fy, 58.86, 0.5 * 58.86);
+}
+
 /// The examples' spring plate for `windows` windows; its heave.
 double springPlate(fsi::InterfaceOptions o, int windows, int* maxIterations) {
   fsi::Participant p(kCase, o);
