@@ -124,6 +124,10 @@ RigidBodyParams rigidBodyParams(const BodySpec& b, const sph::CaseParams& fluid)
   return p;
 }
 
+[[gnu::noinline]] double latticeCoordinate(double lo, long i, double dp) {
+  return lo + (static_cast<double>(i) + 0.5) * dp;
+}
+
 template <int D>
 BodyPoints bodyPoints(const BodySpec& b, double dp) {
   if (b.layers < 1) throw Error("body '" + b.name + "': layers must be >= 1");
@@ -143,7 +147,7 @@ BodyPoints bodyPoints(const BodySpec& b, double dp) {
   for (int d = 0; d < D; ++d) n[d] = std::max(1L, std::lround((hi[d] - lo[d]) / dp));
   while (true) {
     std::array<double, D> x;
-    for (int d = 0; d < D; ++d) x[d] = lo[d] + (static_cast<double>(i[d]) + 0.5) * dp;
+    for (int d = 0; d < D; ++d) x[d] = latticeCoordinate(lo[d], i[d], dp);
     const double depth = depthInShape<D>(b, x);
     if (depth >= 0.0 && depth < b.layers * dp) {
       const std::array<double, D> ghost = ghostInShape<D>(b, x);

@@ -38,6 +38,12 @@ struct BodySpec {
   std::string options_prefix = "structure_";
 };
 
+/// Coordinate lo + (i + 1/2) dp of lattice site i. It is computed in one
+/// place and never inlined, so that every caller gets the same bits whatever
+/// FMA contraction the target allows: a rigid body's particles and those of
+/// an external structure of the same shape coincide exactly.
+double latticeCoordinate(double lo, long i, double dp);
+
 /// A body's interface points: the lattice sites of spacing dp aligned with
 /// its box (or centred on its cylinder) within `layers` spacings of its
 /// surface, and the mDBC ghost offset of each (twice the vector to the
