@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <climits>
 #include <cmath>
 #include <stdexcept>
@@ -130,6 +131,38 @@ const schema::Key& TomlReader::spec(const Table& t, std::string_view key) const 
   return *k;
 }
 
+std::string_view nearestName(std::string_view key, const std::vector<std::string_view>& known) {
+  // Optimal string alignment distance (edits, and swaps of neighbours),
+  // letter case ignored: a misspelling is within a third of the key's
+  // length (at least 1); the first nearest in the schema's order wins.
+  auto lower = [](std::string_view s) {
+    std::string out(s);
+    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+  };
+  const std::string a = lower(key);
+  std::string_view best;
+  std::size_t bestDistance = std::max<std::size_t>(1, a.size() / 3) + 1;
+  for (std::string_view candidate : known) {
+    const std::string b = lower(candidate);
+    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i)
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+        d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+        if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+          d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    if (d[a.size()][b.size()] < bestDistance) {
+      bestDistance = d[a.size()][b.size()];
+      best = candidate;
+    }
+  }
+  return best;
+}
+
 void TomlReader::checkKeys(const Table& t) const {
   if (t.tbl == nullptr) return;
   std::vector<std::string_view> known;
@@ -151,9 +184,11 @@ void TomlReader::checkKeys(const Table& t) const {
   std::string names;
   for (std::string_view s : known) names += fmt::format("{}{}", names.empty() ? "" : ", ", s);
   const std::string_view where = t.path.empty() ? "at top level" : "in ";
+  const std::string_view guess = nearestName(first->str(), known);
   fail(t.keyPos(first->str()),
-       fmt::format("unknown key '{}' {}{} (known: {})", escaped(t.keyOf(first->str())), where,
-                   t.path.empty() ? "" : t.title, names));
+       fmt::format("unknown key '{}' {}{} (known: {}){}", escaped(t.keyOf(first->str())), where,
+                   t.path.empty() ? "" : t.title, names,
+                   guess.empty() ? "" : fmt::format("; did you mean '{}'?", guess)));
 }
 
 Table TomlReader::subTable(const Table& parent, std::string_view key) const {

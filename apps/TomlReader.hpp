@@ -18,6 +18,10 @@
 
 namespace sphfsi::app {
 
+/// The known name a misspelt `key` most likely meant (within a third of its
+/// length in edits, letter case ignored), or "" when none is that near.
+std::string_view nearestName(std::string_view key, const std::vector<std::string_view>& known);
+
 /// "FILE:LINE:COL", or "FILE" where toml++ has no position.
 std::string location(const std::string& file, const toml::source_position& pos);
 /// Whether position a comes before b in the file.

@@ -16,7 +16,7 @@ gtest_discover_tests(sph_integration_tests PROPERTIES LABELS integration TIMEOUT
 
 # Bad input on the command line: message naming file, line and key; exit 2;
 # nothing written. The expected messages are listed in bad_cases/README.md.
-set(bad_unknown_key "unknown_key.toml:11:1: error: unknown key 'numerics.spacng'")
+set(bad_unknown_key "unknown_key.toml:11:1: error: unknown key 'numerics.spacng' in [numerics] (known: spacing, kernel, h_factor, cfl, max_dt, shepard_every, density_diffusion, boundary, end_time); did you mean 'spacing'?")
 set(bad_wrong_type "wrong_type.toml:12:11: error: key 'numerics.spacing': expected a number, got a string")
 set(bad_out_of_range "out_of_range.toml:15:7: error: key 'numerics.cfl': must be in (0, 1], got 1.5")
 set(bad_syntax_error "syntax_error.toml:12:10: error:")

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "CaseFileTestUtil.hpp"
+#include "TomlReader.hpp"
 
 namespace {
 
@@ -55,6 +56,25 @@ TEST(CaseFile, UnknownNestedKey) {
   const std::string sub = appended(kMinimal2D, "[fluid.extra]\nx = 1\n");
   EXPECT_CONTAINS(errorOf(sub),
                   at(sub, "[fluid.extra]") + "8: error: unknown key 'fluid.extra' in [fluid]");
+}
+
+// A misspelt key gets the nearest known key suggested: within a third of
+// its length in edits (insertions, deletions, substitutions, swaps of
+// neighbours; letter case ignored), else none.
+TEST(CaseFile, UnknownKeySuggestsTheNearestKnownOne) {
+  const std::string typo = replaced(kMinimal2D, "spacing", "spacng");
+  EXPECT_CONTAINS(errorOf(typo), "boundary, end_time); did you mean 'spacing'?");
+  EXPECT_CONTAINS(errorOf(replaced(kMinimal2D, "spacing", "spcaing")), "did you mean 'spacing'?");
+  EXPECT_CONTAINS(errorOf(replaced(kMinimal2D, "spacing", "Spacing")), "did you mean 'spacing'?");
+  EXPECT_CONTAINS(errorOf(replaced(kMinimal2D, "[numerics]", "[numerik]")),
+                  "did you mean 'numerics'?");
+  const std::string far = replaced(kMinimal2D, "spacing = 0.02", "zz = 1\nspacing = 0.02");
+  EXPECT_EQ(errorOf(far).find("did you mean"), std::string::npos) << errorOf(far);
+  EXPECT_EQ(sphfsi::app::nearestName("layrs", {"shape", "min", "max", "layers", "open_top"}),
+            "layers");
+  EXPECT_EQ(sphfsi::app::nearestName("mx", {"min", "max"}), "max");
+  EXPECT_EQ(sphfsi::app::nearestName("ma", {"mb", "mc"}), "mb");  // a tie: the first
+  EXPECT_EQ(sphfsi::app::nearestName("title", {"case", "fluid", "numerics"}), "");
 }
 
 TEST(CaseFile, UnknownKeyInArrayEntry) {
