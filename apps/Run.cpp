@@ -208,8 +208,8 @@ class NodalOutput {
       : c_(c), specs_(specs) {
     for (const LoadMeshSpec& s : specs) {
       const fsi::BodySpec& b = c.spec(s.body);
-      loads_.emplace_back(s.mesh, c.structure(s.body).referencePoints(), c.body(s.body).position(),
-                          dp, b.layers, "load mesh '" + s.name + "'");
+      loads_.emplace_back(s.mesh, c.structure(s.body).referencePoints(), dp, b.layers,
+                          "load mesh '" + s.name + "'");
     }
   }
   void open(const std::filesystem::path& dir) {

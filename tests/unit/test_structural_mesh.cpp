@@ -115,7 +115,7 @@ TEST(NodalLoads, SumToTheResultantInTheBodysAxes) {
   std::vector<fsi::Vec3> ref;  // particle sites in the plate, reference configuration
   for (int i = 0; i < 40; ++i)
     for (int j = 0; j < 4; ++j) ref.push_back({0.1025 + 0.005 * i, 0.0825 + 0.005 * j, 0.0});
-  fsi::NodalLoads L(m, ref, c, 0.005, 3, "test");
+  fsi::NodalLoads L(m, ref, 0.005, 3, "test");
   const double a = 0.3;  // the body turned by 0.3 rad about z, moved by (0.01, 0.02)
   const std::array<double, 4> q{std::cos(a / 2), 0.0, 0.0, std::sin(a / 2)};
   fsi::InterfaceLoads il;
@@ -158,7 +158,7 @@ TEST(NodalLoads, SumToTheResultantInTheBodysAxes) {
   // A mesh that is not the body's is refused.
   std::vector<fsi::Vec3> far = ref;
   far[0][1] += 0.5;
-  EXPECT_THROW(fsi::NodalLoads(m, far, c, 0.005, 3, "test"), fsi::Error);
+  EXPECT_THROW(fsi::NodalLoads(m, far, 0.005, 3, "test"), fsi::Error);
 }
 
 }  // namespace

@@ -24,12 +24,11 @@ namespace fsi {
 
 class NodalLoads {
  public:
-  /// points: the body's interface points at t = 0; centre: its centre of
-  /// mass then; dp, layers: the particles' spacing and layers (a particle
-  /// farther than (layers + 1) dp from the mesh's surface means the mesh is
-  /// not the body's: an error).
-  NodalLoads(const StructuralMesh& mesh, const std::vector<Vec3>& points, const Vec3& centre,
-             double dp, int layers, const std::string& who);
+  /// points: the body's interface points at t = 0; dp, layers: the
+  /// particles' spacing and layers (a particle farther than (layers + 1) dp
+  /// from the mesh's surface means the mesh is not the body's: an error).
+  NodalLoads(const StructuralMesh& mesh, const std::vector<Vec3>& points, double dp, int layers,
+             const std::string& who);
   ~NodalLoads();
   NodalLoads(NodalLoads&&) noexcept;
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fsi/Coupler.hpp>
 #include <fsi/Participant.hpp>
+#include <optional>
 #include <sph/Error.hpp>
 #include <sph/io/FrameWriter.hpp>
 #include <unordered_map>
@@ -54,8 +55,7 @@ struct __attribute__((visibility("hidden"))) Participant::Impl {
   InterfaceOptions opt;
   Stage stage = Stage::Created;
   int dim = 2;
-  std::vector<Vec3> nodes;
-  std::vector<std::array<std::size_t, 3>> facets;
+  std::optional<SurfaceMesh> mesh;  ///< checked by setInterfaceMesh(), used by initialize()
   std::unique_ptr<Coupler<2>> c2;
   std::unique_ptr<Coupler<3>> c3;
   ExternalStructure* ext = nullptr;
@@ -69,6 +69,8 @@ struct __attribute__((visibility("hidden"))) Participant::Impl {
   double windowStart = 0.0, windowDt = 0.0, omega = 0.5;
   Coupler<2>::Snapshot snap2;
   Coupler<3>::Snapshot snap3;
+  Coupler<2>::Snapshot& snapshot(const Coupler<2>&) { return snap2; }
+  Coupler<3>::Snapshot& snapshot(const Coupler<3>&) { return snap3; }
   std::vector<double> x;  ///< the nodes' state the fluid last saw (u, v per node)
   detail::IqnIls relax;
 
@@ -81,6 +83,8 @@ struct __attribute__((visibility("hidden"))) Participant::Impl {
     return dim == 2 ? f(static_cast<const Coupler<2>&>(*c2))
                     : f(static_cast<const Coupler<3>&>(*c3));
   }
+
+  std::size_t nodeCount() const { return mesh ? mesh->nodes().size() : 0; }
 
   void require(Stage s, const char* call) const {
     if (stage == s) return;
@@ -96,12 +100,12 @@ struct __attribute__((visibility("hidden"))) Participant::Impl {
   }
 
   void checkBuffer(std::size_t size, const char* call, const char* what) const {
-    const std::size_t want = nodes.size() * static_cast<std::size_t>(dim);
+    const std::size_t want = nodeCount() * static_cast<std::size_t>(dim);
     if (size != want)
       throw Error(
           fmt::format(
               "{}: the {} buffer holds {} numbers; it must hold {} ({} nodes x {} components)",
-              call, what, size, want, nodes.size(), dim),
+              call, what, size, want, nodeCount(), dim),
           Error::Kind::Size);
   }
 
@@ -163,14 +167,14 @@ struct __attribute__((visibility("hidden"))) Participant::Impl {
   /// The external nodes' written state as one vector (u, v per node).
   void written(std::vector<double>& out) const {
     out.clear();
-    for (std::size_t a = 0; a < nodes.size(); ++a) {
+    for (std::size_t a = 0; a < nodeCount(); ++a) {
       for (int d = 0; d < dim; ++d) out.push_back(ext->endDisplacement()[a][d]);
       for (int d = 0; d < dim; ++d) out.push_back(ext->endVelocity()[a][d]);
     }
   }
   void setWritten(const std::vector<double>& in) {
     std::size_t i = 0;
-    for (std::size_t a = 0; a < nodes.size(); ++a) {
+    for (std::size_t a = 0; a < nodeCount(); ++a) {
       for (int d = 0; d < dim; ++d) ext->endDisplacement()[a][d] = in[i++];
       for (int d = 0; d < dim; ++d) ext->endVelocity()[a][d] = in[i++];
     }
@@ -182,12 +186,7 @@ struct __attribute__((visibility("hidden"))) Participant::Impl {
     if (iteration == 0) {
       windowStart = now();
       windowDt = dt;
-      with([&](auto& c) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(c)>, Coupler<2>>)
-          c.save(snap2);
-        else
-          c.save(snap3);
-      });
+      with([&](auto& c) { c.save(snapshot(c)); });
       relax.beginStep();
       x = xt;
       iteration = 1;
@@ -209,7 +208,7 @@ struct __attribute__((visibility("hidden"))) Participant::Impl {
     for (std::size_t i = 0; i < x.size(); ++i) r[i] = xt[i] - x[i];
     for (std::size_t i = 0; i < x.size(); ++i)
       if ((i / D) % 2 == 0) rn += r[i] * r[i], un += xt[i] * xt[i];
-    const double floor2 = 1e-18 * static_cast<double>(nodes.size());
+    const double floor2 = 1e-18 * static_cast<double>(nodeCount());
     if (rn <= opt.tolerance * opt.tolerance * std::max(un, floor2) ||
         iteration >= opt.max_iterations) {
       setWritten(x);  // the state the fluid's window ends with
@@ -226,12 +225,7 @@ struct __attribute__((visibility("hidden"))) Participant::Impl {
       const double w = opt.coupling == InterfaceOptions::Coupling::Aitken ? omega : 0.5;
       for (std::size_t i = 0; i < x.size(); ++i) x[i] += w * r[i];
     }
-    with([&](auto& c) {
-      if constexpr (std::is_same_v<std::decay_t<decltype(c)>, Coupler<2>>)
-        c.restore(snap2);
-      else
-        c.restore(snap3);
-    });
+    with([&](auto& c) { c.restore(snapshot(c)); });
     setWritten(x);
     ++iteration;
     with([&](auto& c) { window(c, dt); });
@@ -333,12 +327,11 @@ void Participant::setInterfaceMesh(std::span<const double> coordinates,
   }
   // The closed-surface checks (SurfaceMesh) run here, before initialize().
   try {
-    SurfaceMesh check(m.dim, nodes, fa, std::string(call) + " '" + m.opt.name + "'");
+    m.mesh.emplace(m.dim, std::move(nodes), std::move(fa),
+                   std::string(call) + " '" + m.opt.name + "'");
   } catch (const Error& e) {
     throw inputError(e.what());
   }
-  m.nodes = std::move(nodes);
-  m.facets = std::move(fa);
   m.stage = Stage::Meshed;
 }
 
@@ -359,11 +352,10 @@ void Participant::initialize() {
     if (m.opt.max_iterations < 1 || !(m.opt.tolerance > 0.0))
       throw Error("initialize(): max_iterations must be >= 1 and tolerance > 0");
     if (!m.cs.petsc_options.empty()) insertOptions(m.cs.petsc_options);
-    SurfaceMesh mesh(m.dim, m.nodes, m.facets, "interface mesh '" + m.opt.name + "'");
     std::unique_ptr<ExternalStructure> ext;
     try {
-      ext = std::make_unique<ExternalStructure>(m.opt.name, std::move(mesh),
-                                                m.cs.fluid.numerics.spacing, m.opt.layers);
+      ext = std::make_unique<ExternalStructure>(m.opt.name, *m.mesh, m.cs.fluid.numerics.spacing,
+                                                m.opt.layers);
     } catch (const Error& e) {
       throw inputError(std::string("initialize(): ") + e.what());
     }
@@ -387,7 +379,7 @@ void Participant::initialize() {
 
 std::size_t Participant::nodeCount() const {
   if (impl_->stage == Stage::Created) impl_->require(Stage::Meshed, "nodeCount()");
-  return impl_->nodes.size();
+  return impl_->nodeCount();
 }
 
 std::size_t Participant::interfaceParticles() const {

@@ -21,10 +21,9 @@ Vec3 toBody(const std::array<double, 4>& q, const Vec3& v) {
 
 }  // namespace
 
-NodalLoads::NodalLoads(const StructuralMesh& mesh, const std::vector<Vec3>& points,
-                       const Vec3& centre, double dp, int layers, const std::string& who)
+NodalLoads::NodalLoads(const StructuralMesh& mesh, const std::vector<Vec3>& points, double dp,
+                       int layers, const std::string& who)
     : dim_(mesh.dim) {
-  (void)centre;
   // The surface mesh of the boundary's corner nodes, renumbered.
   std::map<std::size_t, std::size_t> local;
   for (const auto& f : mesh.surface)
