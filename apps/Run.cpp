@@ -232,17 +232,14 @@ class NodalOutput {
   }
   const std::vector<fsi::NodalLoads>& loads() const { return loads_; }
   void accumulate(double dt) {
-    for (std::size_t k = 0; k < specs_.size(); ++k) {
-      const std::size_t b = specs_[k].body;
-      loads_[k].add(c_.interfaceLoads(b), c_.loads(b), c_.body(b).orientation(), dt);
-    }
+    for (std::size_t k = 0; k < specs_.size(); ++k) add(k, dt);
   }
   void sample() {
     for (std::size_t k = 0; k < specs_.size(); ++k) {
       fsi::NodalLoads& L = loads_[k];
       double t = c_.time() - 0.5 * L.span();
-      if (!(L.span() > 0.0)) {  // the initial loads
-        accumulate(1.0);
+      if (!(L.span() > 0.0)) {  // the initial loads (this mesh's only)
+        add(k, 1.0);
         t = c_.time();
       }
       std::vector<double> nodal;
@@ -257,6 +254,11 @@ class NodalOutput {
   }
 
  private:
+  void add(std::size_t k, double dt) {
+    const std::size_t b = specs_[k].body;
+    loads_[k].add(c_.interfaceLoads(b), c_.loads(b), c_.body(b).orientation(), dt);
+  }
+
   const fsi::Coupler<D>& c_;
   const std::vector<LoadMeshSpec>& specs_;
   std::vector<fsi::NodalLoads> loads_;

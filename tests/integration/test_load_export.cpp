@@ -89,6 +89,13 @@ TEST_F(LoadExport, NodalForcesSumToTheBodysForceAndMoment) {
   }
   // The buoyancy (39.2 N/m up) dominates the last rows.
   EXPECT_GT(h.rows.back()[2], 20.0);
+  // A second load mesh of the same body keeps its own history: the same
+  // rows at the same times, the first at t = 0.
+  const History again = read(out_ / "loads/plate_fe_again_nodal.h5");
+  ASSERT_EQ(again.rows.size(), h.rows.size());
+  EXPECT_EQ(again.rows.front()[0], 0.0);
+  for (std::size_t r = 0; r < h.rows.size(); ++r)
+    EXPECT_EQ(again.rows[r], h.rows[r]) << "row " << r;
 }
 
 /// Node number -> (ux, uy) from the last displacement block of a ccx .dat.
@@ -155,11 +162,11 @@ TEST_F(LoadExport, CalculixRunsTheExportedDeckAndAgreesWithTheOwnSolver) {
   fs::create_directories(dir);
   const std::string exe = SPHFSI_EXE;
   const std::string mesh = kSource + "/tests/data/plate2d.inp";
-  ASSERT_EQ(run(exe + " export-loads " + out_.string() + " --mesh " + mesh +
+  ASSERT_EQ(run(exe + " export-loads " + out_.string() + " --mesh " + mesh + " --name plate_fe" +
                 " --format calculix --time " + std::to_string(tLast) + " -o " +
                 (dir / "static_loads.inp").string() + " > /dev/null"),
             0);
-  ASSERT_EQ(run(exe + " export-loads " + out_.string() + " --mesh " + mesh +
+  ASSERT_EQ(run(exe + " export-loads " + out_.string() + " --mesh " + mesh + " --name plate_fe" +
                 " --format calculix -o " + (dir / "history_loads.inp").string() + " > /dev/null"),
             0);
   auto deck = [&](const std::string& job, const std::string& loads, const std::string& step,
