@@ -180,7 +180,7 @@ void Coupler<D>::implicitStep() {
   std::vector<Structure::State> atStart;
   for (const auto& s : structures_) atStart.push_back(s->saveState());
   const double dt = sim.nextDt();
-  std::vector<double> x, xt, r, next, reference;
+  std::vector<double> x, xt, r, reference;
   {
     ScopeTimer timer{couplingSeconds_};
     // 1. Predictor: the structures advance under the loads of t^n (the
@@ -230,18 +230,8 @@ void Coupler<D>::implicitStep() {
     }
     if (iterations_ >= maxIterations_) break;
     // 5. Relaxation: the next interface motion.
-    if (scheme_ == SolidSpec::Coupling::IqnIls && relax_->update(xt, r, next)) {
-      x.swap(next);
-      continue;
-    }
-    if (scheme_ == SolidSpec::Coupling::Aitken && iterations_ > 1) {
-      omega_ = detail::aitkenFactor(omega_, r, relax_->rPrev);
-    } else if (scheme_ == SolidSpec::Coupling::Aitken) {
-      omega_ = std::clamp(std::abs(omega_), 0.05, 0.5);  // the first iteration of a step
-    }
-    const double w = scheme_ == SolidSpec::Coupling::Aitken ? omega_ : 0.5;
-    if (scheme_ == SolidSpec::Coupling::Aitken) relax_->rPrev = r;
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] += w * r[i];
+    detail::relax(scheme_ == SolidSpec::Coupling::IqnIls, scheme_ == SolidSpec::Coupling::Aitken,
+                  iterations_, omega_, *relax_, x, xt, r);
   }
   relax_->endStep();
 }

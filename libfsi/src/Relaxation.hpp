@@ -85,4 +85,24 @@ inline double aitkenFactor(double omega, const std::vector<double>& r,
   return den > 0.0 ? std::clamp(-omega * num / den, -2.0, 2.0) : omega;
 }
 
+/// One relaxation of the iterate x towards xt = S(F(x)), r = xt - x, at
+/// sub-iteration `iteration` (1-based) of a step: IQN-ILS's update where it
+/// has columns; else Aitken's dynamic factor (its first iteration of a step
+/// restarts from |omega| clamped to [0.05, 0.5]), or a constant 0.5.
+inline void relax(bool iqnIls, bool aitken, int iteration, double& omega, IqnIls& iqn,
+                  std::vector<double>& x, const std::vector<double>& xt,
+                  const std::vector<double>& r) {
+  std::vector<double> next;
+  if (iqnIls && iqn.update(xt, r, next)) {
+    x.swap(next);
+    return;
+  }
+  if (aitken)
+    omega =
+        iteration > 1 ? aitkenFactor(omega, r, iqn.rPrev) : std::clamp(std::abs(omega), 0.05, 0.5);
+  const double w = aitken ? omega : 0.5;
+  if (aitken) iqn.rPrev = r;
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] += w * r[i];
+}
+
 }  // namespace fsi::detail

@@ -214,17 +214,9 @@ struct __attribute__((visibility("hidden"))) Participant::Impl {
       setWritten(x);  // the state the fluid's window ends with
       return complete();
     }
-    std::vector<double> next;
-    if (opt.coupling == InterfaceOptions::Coupling::IqnIls && relax.update(xt, r, next)) {
-      x.swap(next);
-    } else {
-      if (opt.coupling == InterfaceOptions::Coupling::Aitken)
-        omega = iteration > 1 ? detail::aitkenFactor(omega, r, relax.rPrev)
-                              : std::clamp(std::abs(omega), 0.05, 0.5);
-      relax.rPrev = r;
-      const double w = opt.coupling == InterfaceOptions::Coupling::Aitken ? omega : 0.5;
-      for (std::size_t i = 0; i < x.size(); ++i) x[i] += w * r[i];
-    }
+    detail::relax(opt.coupling == InterfaceOptions::Coupling::IqnIls,
+                  opt.coupling == InterfaceOptions::Coupling::Aitken, iteration, omega, relax, x,
+                  xt, r);
     with([&](auto& c) { c.restore(snapshot(c)); });
     setWritten(x);
     ++iteration;
