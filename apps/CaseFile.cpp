@@ -51,6 +51,7 @@ class Reader : TomlReader {
   void readProbes(const Table& top, sph::CaseParams& p) const;
   void readBodies(const Table& top, Case& c) const;
   void readPetsc(const Table& top, Case& c) const;
+  void readRun(const Table& top, Case& c) const;
   void readLoadMeshes(const Table& top, Case& c) const;
   void checkGeometry(const Table& top, const Case& c) const;
   /// The DOF named by key `key` of `t` ("x", "y", "z", "rx", "ry", "rz").
@@ -403,6 +404,17 @@ void Reader::readPetsc(const Table& top, Case& c) const {
   c.petsc_options = string(t, "options").value_or("");
 }
 
+void Reader::readRun(const Table& top, Case& c) const {
+  const Table t = subTable(top, "run");
+  checkKeys(t);
+  RunSpec& r = c.run;
+  r.checkpoint_steps = integer(t, "checkpoint_steps").value_or(r.checkpoint_steps);
+  r.checkpoint_seconds = numberOr(t, "checkpoint_seconds");
+  r.checkpoints_kept = integerOr(t, "checkpoints_kept");
+  r.min_dt_ratio = numberOr(t, "min_dt_ratio");
+  r.max_lost_fraction = numberOr(t, "max_lost_fraction");
+}
+
 Case Reader::read(const toml::table& top_table) {
   const Table top{&top_table, "", "top level", ""};
   checkKeys(top);
@@ -424,6 +436,7 @@ Case Reader::read(const toml::table& top_table) {
   c.solids = readSolids(top, file_, dim_, p, names);
   readLoadMeshes(top, c);
   readPetsc(top, c);
+  readRun(top, c);
   checkGeometry(top, c);
   return c;
 }

@@ -754,6 +754,41 @@ each the mean over the interval, like `loads/<body>.csv`):
 into a CalculiX input fragment (`*AMPLITUDE` and `*CLOAD` per node and
 direction; `--time T` for one instant as plain `*CLOAD`, for a static
 step); see [the coupling API page](coupling-api.md#loads-for-other-tools).)"});
+  s.push_back(
+      {"run",
+       false,
+       "",
+       "checkpoints and the run's guards",
+       {
+           {"checkpoint_steps", T::Integer, "0", "",
+            "write a checkpoint every N steps; 0 = not by steps. `sphfsi run "
+            "--checkpoint-every N` overrides it",
+            kNonNegative},
+           {"checkpoint_seconds", T::Number, "1800", "s",
+            "write a checkpoint every this many seconds of wall time; 0 = not by time. `sphfsi "
+            "run --checkpoint-wall S` overrides it",
+            kNonNegative},
+           {"checkpoints_kept", T::Integer, "2", "",
+            "how many of the newest checkpoints are kept (older ones are removed)",
+            sph::Range{1.0, kInf, false, false}},
+           {"min_dt_ratio", T::Number, "1e-3", "",
+            "the run stops (exit code 6) when dt falls below this fraction of the first step's: "
+            "dt collapses when the flow is blowing up",
+            sph::Range{0.0, 1.0, true, true}},
+           {"max_lost_fraction", T::Number, "0.01", "",
+            "the run stops (exit code 5) when more than this fraction of the fluid particles has "
+            "left the domain; 1 = never",
+            sph::Range{0.0, 1.0, false, false}},
+       },
+       R"(Checkpoints go to `<output>/checkpoints/checkpoint_<step>.h5` (HDF5,
+written to a temporary file and renamed, so each is complete or absent);
+`sphfsi restart CHECKPOINT.h5` (or `sphfsi restart OUTPUT_DIR`, the newest)
+continues the run in the same folder, appending to its outputs, bit for bit
+as if it had not stopped. SIGINT and SIGTERM write a checkpoint and stop
+(exit codes 130 and 143). Every step is checked for NaN or infinite
+values, particles leaving the domain and a collapsing dt; a failure stops
+the run with its own exit code and writes a checkpoint of the last good
+state (see [checkpoint and restart](checkpoint-restart.md)).)"});
   s.push_back({"petsc",
                false,
                "",

@@ -4,20 +4,27 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <fsi/Coupler.hpp>
 #include <fsi/Error.hpp>
 #include <fsi/LoadsH5.hpp>
 #include <fsi/NodalLoads.hpp>
 #include <fsi/SolidFrames.hpp>
+#include <fsi/StateBag.hpp>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <sph/Error.hpp>
 #include <sph/Probes.hpp>
 #include <sph/Simulation.hpp>
 #include <sph/io/CsvWriter.hpp>
 #include <sph/io/FrameWriter.hpp>
+#include <sph/io/WriteGuard.hpp>
+#include <string_view>
 
 namespace sphfsi::app {
 namespace {
@@ -84,6 +91,49 @@ void report(const sph::Simulation<D>& sim) {
   std::fflush(stdout);
 }
 
+/// The run's appended outputs (CSV and HDF5 histories): created afresh, or
+/// on a restart resumed at the length the checkpoint recorded (what a
+/// killed run wrote after it is cut off). save() records every file's
+/// length in a checkpoint, by its path relative to the run's folder.
+class OutputFiles {
+ public:
+  OutputFiles(std::filesystem::path dir, const fsi::StateBag* resume)
+      : dir_(std::move(dir)), resume_(resume) {}
+  std::unique_ptr<sph::io::CsvWriter> csv(const std::filesystem::path& path,
+                                          const std::vector<std::string>& columns) {
+    auto w = resume_
+                 ? std::make_unique<sph::io::CsvWriter>(
+                       path, columns, static_cast<std::uintmax_t>(resume_->int1(key("csv", path))))
+                 : std::make_unique<sph::io::CsvWriter>(path, columns);
+    csv_.push_back(w.get());
+    return w;
+  }
+  std::unique_ptr<fsi::LoadsH5> h5(const std::filesystem::path& path,
+                                   const std::vector<std::string>& columns) {
+    auto w = resume_ ? std::make_unique<fsi::LoadsH5>(
+                           path.string(), columns,
+                           static_cast<std::uint64_t>(resume_->int1(key("h5", path))))
+                     : std::make_unique<fsi::LoadsH5>(path.string(), columns);
+    h5_.push_back({w.get(), path});
+    return w;
+  }
+  void save(fsi::StateBag& bag) const {
+    for (const sph::io::CsvWriter* w : csv_)
+      bag.putInt(key("csv", w->path()), static_cast<std::int64_t>(w->bytes()));
+    for (const auto& [w, path] : h5_)
+      bag.putInt(key("h5", path), static_cast<std::int64_t>(w->rows()));
+  }
+
+ private:
+  std::string key(const char* kind, const std::filesystem::path& path) const {
+    return std::string("output/") + kind + "/" + path.lexically_relative(dir_).generic_string();
+  }
+  std::filesystem::path dir_;
+  const fsi::StateBag* resume_;
+  std::vector<const sph::io::CsvWriter*> csv_;
+  std::vector<std::pair<const fsi::LoadsH5*, std::filesystem::path>> h5_;
+};
+
 /// Per body: loads/<name>.csv (force and moment on the body, N and N m,
 /// world frame, moment about the body's centre of mass; totals, then the
 /// pressure and viscous parts; the same in loads/<name>.h5) and
@@ -94,7 +144,8 @@ void report(const sph::Simulation<D>& sim) {
 template <int D>
 class BodyOutput {
  public:
-  BodyOutput(const fsi::Coupler<D>& c, const std::filesystem::path& dir) : c_(c) {
+  BodyOutput(const fsi::Coupler<D>& c, const std::filesystem::path& dir, OutputFiles& files)
+      : c_(c) {
     if (c.structureCount() == 0) return;
     std::filesystem::create_directories(dir / "loads");
     std::vector<std::string> cols;
@@ -105,12 +156,10 @@ class BodyOutput {
                                           "vx", "vy", "vz", "wx", "wy", "wz"};
     for (std::size_t k = 0; k < c.structureCount(); ++k) {
       const std::string& name = c.structure(k).name();
-      loads_.push_back(std::make_unique<sph::io::CsvWriter>(dir / "loads" / (name + ".csv"), cols));
-      h5_.push_back(
-          std::make_unique<fsi::LoadsH5>((dir / "loads" / (name + ".h5")).string(), cols));
+      loads_.push_back(files.csv(dir / "loads" / (name + ".csv"), cols));
+      h5_.push_back(files.h5(dir / "loads" / (name + ".h5"), cols));
       if (k < c.bodyCount())
-        motion_.push_back(
-            std::make_unique<sph::io::CsvWriter>(dir / "loads" / (name + "_motion.csv"), motion));
+        motion_.push_back(files.csv(dir / "loads" / (name + "_motion.csv"), motion));
     }
     average_.resize(c.structureCount());
   }
@@ -141,6 +190,15 @@ class BodyOutput {
       motion_[k]->row(c_.time(), m);
     }
   }
+  /// The averages under way (a checkpoint), and back.
+  void save(fsi::StateBag& bag) const {
+    for (std::size_t k = 0; k < average_.size(); ++k)
+      bag.put("run/loads_average/" + std::to_string(k), average_[k].sums());
+  }
+  void restore(const fsi::StateBag& bag) {
+    for (std::size_t k = 0; k < average_.size(); ++k)
+      average_[k].setSums(bag.real("run/loads_average/" + std::to_string(k), 19));
+  }
 
  private:
   const fsi::Coupler<D>& c_;
@@ -155,15 +213,15 @@ class BodyOutput {
 template <int D>
 class SolidOutput {
  public:
-  SolidOutput(const fsi::Coupler<D>& c, const std::filesystem::path& dir) : c_(c) {
+  SolidOutput(const fsi::Coupler<D>& c, const std::filesystem::path& dir, OutputFiles& files)
+      : c_(c) {
     if (c.solidCount() > 0) std::filesystem::create_directories(dir / "solids");
     for (std::size_t k = 0; k < c.solidCount(); ++k) {
       const fsi::ElasticStructure& s = c.solid(k);
       std::vector<std::string> cols{"kinetic_energy", "strain_energy"};
       for (const fsi::SolidProbe& p : s.spec().probes)
         for (const char* q : {"ux", "uy", "uz", "vx", "vy", "vz"}) cols.push_back(p.name + "_" + q);
-      probes_.push_back(
-          std::make_unique<sph::io::CsvWriter>(dir / "solids" / (s.name() + ".csv"), cols));
+      probes_.push_back(files.csv(dir / "solids" / (s.name() + ".csv"), cols));
     }
   }
   void sample() {
@@ -212,16 +270,15 @@ class NodalOutput {
                           "load mesh '" + s.name + "'");
     }
   }
-  void open(const std::filesystem::path& dir) {
+  void open(const std::filesystem::path& dir, OutputFiles& files) {
     for (std::size_t k = 0; k < specs_.size(); ++k) {
       std::vector<std::string> cols{"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
       for (std::size_t a : loads_[k].nodes())
         for (int d = 0; d < D; ++d)
           cols.push_back(fmt::format("n{}_{}", specs_[k].mesh.ids[a], "xyz"[d]));
       const std::string base = specs_[k].name + "_nodal";
-      csv_.push_back(std::make_unique<sph::io::CsvWriter>(dir / "loads" / (base + ".csv"), cols));
-      h5_.push_back(
-          std::make_unique<fsi::LoadsH5>((dir / "loads" / (base + ".h5")).string(), cols));
+      csv_.push_back(files.csv(dir / "loads" / (base + ".csv"), cols));
+      h5_.push_back(files.h5(dir / "loads" / (base + ".h5"), cols));
       std::filesystem::path mesh = std::filesystem::absolute(specs_[k].mesh.path);
       std::FILE* f = std::fopen((dir / "loads" / (base + ".mesh")).string().c_str(), "w");
       if (f) {
@@ -231,6 +288,14 @@ class NodalOutput {
     }
   }
   const std::vector<fsi::NodalLoads>& loads() const { return loads_; }
+  void save(fsi::StateBag& bag) const {
+    for (std::size_t k = 0; k < loads_.size(); ++k)
+      bag.put("run/nodal_sums/" + std::to_string(k), loads_[k].sums());
+  }
+  void restore(const fsi::StateBag& bag) {
+    for (std::size_t k = 0; k < loads_.size(); ++k)
+      loads_[k].setSums(bag.real("run/nodal_sums/" + std::to_string(k)));
+  }
   void accumulate(double dt) {
     for (std::size_t k = 0; k < specs_.size(); ++k) add(k, dt);
   }
@@ -288,13 +353,80 @@ const char* couplingName(fsi::SolidSpec::Coupling c) {
   }
 }
 
+/// SIGINT and SIGTERM: the signal, taken by the run loop after the step
+/// under way (a checkpoint, then a clean stop).
+std::atomic<int> gSignal{0};
+extern "C" void onSignal(int s) { gSignal.store(s); }
+
+/// Installs onSignal for SIGINT and SIGTERM while it lives.
+class SignalGuard {
+ public:
+  SignalGuard() {
+    gSignal.store(0);
+    struct sigaction sa {};
+    sa.sa_handler = onSignal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &oldInt_);
+    sigaction(SIGTERM, &sa, &oldTerm_);
+  }
+  ~SignalGuard() {
+    sigaction(SIGINT, &oldInt_, nullptr);
+    sigaction(SIGTERM, &oldTerm_, nullptr);
+  }
+  SignalGuard(const SignalGuard&) = delete;
+  SignalGuard& operator=(const SignalGuard&) = delete;
+
+ private:
+  struct sigaction oldInt_ {
+  }, oldTerm_{};
+};
+
+const char* kindName(std::int32_t k) {
+  switch (static_cast<sph::Kind>(k)) {
+    case sph::Kind::Fluid:
+      return "fluid";
+    case sph::Kind::Wall:
+      return "wall";
+    default:
+      return "structure";
+  }
+}
+
+template <int D>
+std::string vec(const std::array<double, D>& x) {
+  std::string s = "(";
+  for (int d = 0; d < D; ++d) s += fmt::format("{}{:.6g}", d ? ", " : "", x[d]);
+  return s + ")";
+}
+
+/// The checkpoints of a run's folder, oldest first (by step).
+std::vector<std::filesystem::path> checkpointsIn(const std::filesystem::path& dir) {
+  std::vector<std::pair<std::int64_t, std::filesystem::path>> found;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("checkpoint_", 0) != 0 || e.path().extension() != ".h5") continue;
+    try {
+      found.emplace_back(std::stoll(n.substr(11)), e.path());
+    } catch (const std::exception&) {
+    }
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<std::filesystem::path> out;
+  for (auto& f : found) out.push_back(f.second);
+  return out;
+}
+
 template <int D>
 void runD(const Case& cs, const RunOptions& opt) {
+  namespace fs = std::filesystem;
   const sph::CaseParams& params = cs.fluid;
+  const fsi::StateBag* resume = opt.resume;
   // Everything that can fail on the input happens before anything is written.
   if (!cs.petsc_options.empty() || !opt.petsc_options.empty())
     fsi::insertOptions(cs.petsc_options + " " + opt.petsc_options);
   fsi::Coupler<D> coupler(params, cs.bodies, cs.solids);
+  if (resume) coupler.resume(*resume);
   const sph::Simulation<D>& sim = coupler.fluid();
   report(sim);
   for (std::size_t k = 0; k < coupler.bodyCount(); ++k) {
@@ -323,26 +455,70 @@ void runD(const Case& cs, const RunOptions& opt) {
                cs.bodies[m.body].name, nodal.loads()[k].nodes().size(), m.mesh.path,
                m.mesh.elementCount(), fsi::elementName(m.mesh.type));
   }
+  {
+    // c0 >= 10 v_max (the EOS's weak compressibility): v_max estimated by
+    // the free fall over the fluid's height, sqrt(2 g H).
+    const auto g = params.gravityVector();
+    const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const sph::FluidBlock& b : params.fluid_blocks) {
+      lo = std::min(lo, b.box.min[D - 1]);
+      hi = std::max(hi, b.box.max[D - 1]);
+    }
+    const double vfall = hi > lo ? std::sqrt(2.0 * gn * (hi - lo)) : 0.0;
+    if (vfall > 0.1 * sim.eos().c0())
+      fmt::print(
+          "warning   c0 = {:.4g} m/s is below 10 x sqrt(2 g H) = {:.4g} m/s, the speed of a fall "
+          "over the fluid's height H = {:.4g} m: the weakly compressible assumption needs c0 >= "
+          "10 v_max (raise fluid.sound_speed or max_velocity)\n",
+          sim.eos().c0(), 10.0 * vfall, hi - lo);
+  }
+  const RunSpec& run = cs.run;
+  const std::int64_t ckSteps =
+      opt.checkpoint_steps >= 0 ? opt.checkpoint_steps : run.checkpoint_steps;
+  const double ckSeconds =
+      opt.checkpoint_seconds >= 0.0 ? opt.checkpoint_seconds : run.checkpoint_seconds;
+  std::string every;
+  if (ckSteps > 0) every += fmt::format("every {} steps", ckSteps);
+  if (ckSeconds > 0.0)
+    every += fmt::format("{}every {} of wall time", every.empty() ? "" : ", ", duration(ckSeconds));
+  fmt::print("checkpoint {} into {}; SIGINT/SIGTERM write one and stop\n",
+             every.empty() ? std::string("only on a stop") : every,
+             (opt.output / "checkpoints").string());
   std::fflush(stdout);
-  const double mass0 = sim.diagnostics().fluid_mass;
 
-  sph::io::FrameWriter frames(opt.output, params.name);
-  if (frames.removedFrames() > 0)
-    fmt::print("output    removed {} frames of an earlier run from {}\n", frames.removedFrames(),
-               (opt.output / "frames").string());
+  // Output: a restart takes the run's folder as its checkpoint left it.
+  std::optional<sph::io::FrameWriter> frames;
+  if (resume) {
+    frames.emplace(opt.output, params.name, sph::io::FrameWriter::Continue{});
+  } else {
+    frames.emplace(opt.output, params.name);
+    if (frames->removedFrames() > 0)
+      fmt::print("output    removed {} frames of an earlier run from {}\n", frames->removedFrames(),
+                 (opt.output / "frames").string());
+  }
+  const fs::path ckDir = opt.output / "checkpoints";
+  {
+    std::error_code ec;
+    fs::create_directories(ckDir, ec);
+    if (ec) throw sph::io::WriteError("cannot create " + ckDir.string() + ": " + ec.message());
+    if (!resume)  // an earlier run's checkpoints would be restarts of another run
+      for (const fs::path& p : checkpointsIn(ckDir)) fs::remove(p, ec);
+  }
+  OutputFiles files(opt.output, resume);
   const std::vector<std::string> names = sph::probeColumns(params);
   std::unique_ptr<sph::io::CsvWriter> probes;
-  if (!names.empty())
-    probes = std::make_unique<sph::io::CsvWriter>(opt.output / "probes.csv", names);
-  sph::io::CsvWriter energy(opt.output / "diagnostics.csv",
-                            {"dt", "kinetic_energy", "fluid_mass", "max_speed", "lost_fluid",
-                             "lost_boundary", "boundary_gap", "penetrations"});
-  BodyOutput<D> bodies(coupler, opt.output);
-  SolidOutput<D> solids(coupler, opt.output);
-  nodal.open(opt.output);
+  if (!names.empty()) probes = files.csv(opt.output / "probes.csv", names);
+  std::unique_ptr<sph::io::CsvWriter> energy =
+      files.csv(opt.output / "diagnostics.csv",
+                {"dt", "kinetic_energy", "fluid_mass", "max_speed", "lost_fluid", "lost_boundary",
+                 "boundary_gap", "penetrations"});
+  BodyOutput<D> bodies(coupler, opt.output, files);
+  SolidOutput<D> solids(coupler, opt.output, files);
+  nodal.open(opt.output, files);
   auto writeFrame = [&]() {
-    frames.write(sim);
-    solids.frame(frames);
+    frames->write(sim);
+    solids.frame(*frames);
   };
   double lastSample = -1.0;
   auto sample = [&]() {
@@ -352,10 +528,10 @@ void runD(const Case& cs, const RunOptions& opt) {
     nodal.sample();
     if (probes) probes->row(sim.time(), sph::evaluateProbes(sim));
     const auto dg = sim.diagnostics();
-    energy.row(sim.time(),
-               {sim.nextDt(), dg.kinetic_energy, dg.fluid_mass, dg.max_speed,
-                static_cast<double>(dg.lost_fluid), static_cast<double>(dg.lost_boundary),
-                dg.boundary_gap, static_cast<double>(dg.penetrations)});
+    energy->row(sim.time(),
+                {sim.nextDt(), dg.kinetic_energy, dg.fluid_mass, dg.max_speed,
+                 static_cast<double>(dg.lost_fluid), static_cast<double>(dg.lost_boundary),
+                 dg.boundary_gap, static_cast<double>(dg.penetrations)});
   };
 
   const double tEnd = params.numerics.end_time;
@@ -365,77 +541,351 @@ void runD(const Case& cs, const RunOptions& opt) {
   // end there); probes and loads are sampled at the first step past theirs.
   std::int64_t frameCount = 1;
   double nextFrame = fEvery, nextProbe = pEvery;
-  if (fEvery > 0.0) coupler.setStop(nextFrame);
-  writeFrame();
-  sample();
-
-  const auto start = Clock::now();
-  auto lastReport = start;
-  std::int64_t lastSteps = 0;
-  const std::size_t n = sim.particles().size();
   const bool implicit = coupler.scheme() != fsi::SolidSpec::Coupling::Explicit;
   std::int64_t iterationSum = 0, unconverged = 0, intervalIterations = 0, intervalSteps = 0;
-  int iterationMax = 0;
-  while (sim.time() < tEnd) {
+  std::int64_t iterationMax = 0;
+  double mass0 = sim.diagnostics().fluid_mass, dt0 = sim.nextDt(), wallBefore = 0.0;
+  std::int64_t fluid0 = static_cast<std::int64_t>(sim.diagnostics().fluid_particles);
+  bool warnedSpeed = false;
+  if (resume) {
+    const fsi::StateBag& b = *resume;
+    const auto& ints = b.integers("run/counters", 6);
+    frameCount = ints[0];
+    iterationSum = ints[1];
+    unconverged = ints[2];
+    iterationMax = ints[3];
+    fluid0 = ints[4];
+    warnedSpeed = ints[5] != 0;
+    const auto& reals = b.real("run/clock", 6);
+    nextFrame = reals[0];
+    nextProbe = reals[1];
+    lastSample = reals[2];
+    mass0 = reals[3];
+    dt0 = reals[4];
+    wallBefore = reals[5];
+    std::vector<sph::io::FrameWriter::Entry> entries;
+    const auto& ft = b.real("run/pvd/t");
+    const auto& fp = b.integers("run/pvd/part", ft.size());
+    const std::string& fn = b.text("run/pvd/files");
+    std::size_t at = 0;
+    for (std::size_t k = 0; k < ft.size(); ++k) {
+      const std::size_t nl = fn.find('\n', at);
+      if (nl == std::string::npos)
+        throw fsi::Error(b.source + ": its frame list is damaged", fsi::Error::Kind::Input);
+      entries.push_back({ft[k], static_cast<int>(fp[k]), fn.substr(at, nl - at)});
+      at = nl + 1;
+    }
+    frames->resume(std::move(entries), static_cast<std::size_t>(b.int1("run/frames")));
+    bodies.restore(b);
+    nodal.restore(b);
+    fmt::print("restart   from {} at step {}, t = {:.6g} s; outputs in {} continue from there\n",
+               b.source, sim.steps(), sim.time(), opt.output.string());
+  }
+  if (fEvery > 0.0) coupler.setStop(nextFrame);
+  if (!resume) {
+    writeFrame();
+    sample();
+  }
+
+  // The whole state between steps, outputs' lengths included: a
+  // checkpoint's contents, and the last good state kept in memory.
+  const auto start = Clock::now();
+  auto capture = [&](fsi::StateBag& bag) {
+    bag = fsi::StateBag{};
+    coupler.checkpoint(bag);
+    files.save(bag);
+    bodies.save(bag);
+    nodal.save(bag);
+    bag.putInts("run/counters",
+                {frameCount, iterationSum, unconverged, iterationMax, fluid0, warnedSpeed ? 1 : 0});
+    bag.put("run/clock",
+            {nextFrame, nextProbe, lastSample, mass0, dt0,
+             wallBefore + std::chrono::duration<double>(Clock::now() - start).count()});
+    std::vector<double> ft;
+    std::vector<std::int64_t> fp;
+    std::string fn;
+    for (const auto& e : frames->entries()) {
+      ft.push_back(e.t);
+      fp.push_back(e.part);
+      fn += e.file + "\n";
+    }
+    bag.put("run/pvd/t", std::move(ft));
+    bag.putInts("run/pvd/part", std::move(fp));
+    bag.putText("run/pvd/files", std::move(fn));
+    bag.putInt("run/frames", static_cast<std::int64_t>(frames->frames()));
+    bag.putText("case/text", opt.case_text);
+    bag.putText("case/path", opt.case_path);
+    bag.putText("case/petsc", opt.petsc_options);
+    bag.putText("case/version", SPHFSI_VERSION);
+    bag.putInt("case/dimension", D);
+    bag.put("case/time", {sim.time()});
+    bag.putInt("case/step", sim.steps());
+    bag.putReal("run/max_speed", sim.diagnostics().max_speed);
+  };
+  auto writeCheckpoint = [&](const fsi::StateBag& bag) {
+    const fs::path path = ckDir / fmt::format("checkpoint_{:09d}.h5", bag.int1("case/step"));
+    fsi::writeStateBag(bag, path.string());
+    std::vector<fs::path> all = checkpointsIn(ckDir);
+    std::error_code ec;
+    for (std::size_t k = 0; k + static_cast<std::size_t>(run.checkpoints_kept) < all.size(); ++k)
+      if (all[k] != path) fs::remove(all[k], ec);
+    return path;
+  };
+  // The last good state: taken every kGuardEvery steps (a copy of the
+  // particles costs about a tenth of a step), written when a step fails.
+  constexpr std::int64_t kGuardEvery = 20;
+  fsi::StateBag good;
+  capture(good);
+  auto fail = [&](int code, const std::string& what) {
+    std::string saved;
+    try {
+      saved = fmt::format(
+          "\nthe last good state (step {}, t = {:.6g} s) is in {}; after changing the case, "
+          "continue with: sphfsi restart {} --case CASE.toml",
+          good.int1("case/step"), good.real1("case/time"), writeCheckpoint(good).string(),
+          (ckDir / fmt::format("checkpoint_{:09d}.h5", good.int1("case/step"))).string());
+    } catch (const std::exception& e) {
+      saved = fmt::format("\nno checkpoint of the last good state could be written: {}", e.what());
+    }
+    throw RunFailure(code, what + saved);
+  };
+
+  // Checks of a finished step (before its outputs): the first failure found.
+  const double c0 = sim.eos().c0();
+  auto check = [&]() {
+    const auto& P = sim.particles();
+    const std::size_t n = P.size();
+    std::size_t bad = n;
+    double v2max = 0.0;
+#pragma omp parallel for reduction(min : bad) reduction(max : v2max) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      bool ok = std::isfinite(P.rho[i]);
+      double v2 = 0.0;
+      for (int d = 0; d < D; ++d) {
+        ok = ok && std::isfinite(P.x[d][i]) && std::isfinite(P.v[d][i]);
+        v2 += P.v[d][i] * P.v[d][i];
+      }
+      if (!ok && i < bad) bad = i;
+      if (P.isFluid(i) && v2 > v2max) v2max = v2;
+    }
+    struct {
+      double max_speed;
+      std::size_t lost_fluid;
+      sph::LostParticle last_lost;
+    } const dg{std::sqrt(v2max), sim.lostFluid(), sim.lastLost()};
+    auto cause = [&](double vmax) {
+      if (vmax > 0.1 * c0)
+        return fmt::format(
+            "likely cause: c0 = {:.4g} m/s is below 10 x the observed v_max = {:.4g} m/s (the "
+            "weakly compressible assumption fails): raise fluid.sound_speed (or max_velocity)",
+            c0, vmax);
+      return std::string(
+          "likely cause: the step is too long for the flow: lower numerics.cfl, or refine "
+          "numerics.spacing");
+    };
+    const std::string where = fmt::format("at step {}, t = {:.6g} s", sim.steps(), sim.time());
+    // A particle whose position became NaN leaves the grid: it is removed
+    // as lost in the step, and caught here by its record.
+    const sph::LostParticle& lost = dg.last_lost;
+    bool lostFinite = true;
+    for (int d = 0; d < D; ++d)
+      lostFinite = lostFinite && std::isfinite(lost.x[d]) && std::isfinite(lost.v[d]);
+    if (bad < n || (lost.id >= 0 && lost.t == sim.time() && !lostFinite)) {
+      std::array<double, D> x{}, v{};
+      std::int64_t id = lost.id;
+      std::int32_t kind = lost.kind;
+      double rho = std::numeric_limits<double>::quiet_NaN();
+      if (bad < n) {
+        for (int d = 0; d < D; ++d) x[d] = P.x[d][bad], v[d] = P.v[d][bad];
+        id = P.id[bad];
+        kind = P.kind[bad];
+        rho = P.rho[bad];
+      } else {
+        for (int d = 0; d < D; ++d) x[d] = lost.x[d], v[d] = lost.v[d];
+      }
+      fail(kNonFiniteExit,
+           fmt::format("a value is not finite {}: {} particle id {} at {} m, velocity {} m/s, "
+                       "density {:.6g} kg/m^3; {}",
+                       where, kindName(kind), id, vec<D>(x), vec<D>(v), rho,
+                       cause(good.real1("run/max_speed"))));
+    }
+    for (std::size_t k = 0; k < coupler.structureCount(); ++k) {
+      const fsi::BodyLoads& L = coupler.loads(k);
+      bool ok = true;
+      for (int d = 0; d < 3; ++d)
+        ok = ok && std::isfinite(L.force[d]) && std::isfinite(L.moment[d]);
+      if (k < coupler.bodyCount()) {
+        const fsi::RigidBody& b = coupler.body(k);
+        for (int d = 0; d < 3; ++d)
+          ok = ok && std::isfinite(b.position()[d]) && std::isfinite(b.velocity()[d]);
+      } else if (k < coupler.bodyCount() + coupler.solidCount()) {
+        const auto& u = coupler.solid(k - coupler.bodyCount()).solid().displacement();
+        for (std::size_t j = 0; j < u.size() && ok; ++j)
+          if (!std::isfinite(u[j]))
+            fail(kNonFiniteExit,
+                 fmt::format("a value is not finite {}: solid '{}' node {} (0-based) has "
+                             "displacement {} ; {}",
+                             where, coupler.structure(k).name(), j / D, u[j], cause(dg.max_speed)));
+      }
+      if (!ok)
+        fail(kNonFiniteExit, fmt::format("a value is not finite {}: structure '{}' (its loads or "
+                                         "motion); {}",
+                                         where, coupler.structure(k).name(), cause(dg.max_speed)));
+    }
+    const double lostFraction =
+        static_cast<double>(dg.lost_fluid) / static_cast<double>(std::max<std::int64_t>(fluid0, 1));
+    if (lostFraction > run.max_lost_fraction)
+      fail(kLostExit,
+           fmt::format("{} fluid particles ({:.3g} % of {}) have left the domain {}, more than "
+                       "run.max_lost_fraction = {:g}; the last, id {}, left at {} m with velocity "
+                       "{} m/s at t = {:.6g} s. The domain ([domain]) may not hold the flow, or "
+                       "the flow blew up; {}",
+                       dg.lost_fluid, 100.0 * lostFraction, fluid0, where, run.max_lost_fraction,
+                       lost.id, vec<3>(lost.x), vec<3>(lost.v), lost.t, cause(dg.max_speed)));
     const double dt = sim.nextDt();
-    if (!(dt > 0.0) || !std::isfinite(dt) || dt < 1e-12 * tEnd)
-      throw sph::Error(fmt::format(
-          "the simulation became unstable at t = {:.6g} s (dt = {:.3g} s); reduce numerics.cfl or "
-          "the spacing, or raise fluid.q1/q2",
-          sim.time(), dt));
-    coupler.step();
-    bodies.accumulate(dt);
-    nodal.accumulate(dt);
-    iterationSum += coupler.iterations();
-    intervalIterations += coupler.iterations();
-    ++intervalSteps;
-    iterationMax = std::max(iterationMax, coupler.iterations());
-    if (!coupler.converged()) ++unconverged;
-    if (pEvery == 0.0 || sim.time() >= nextProbe) {
-      sample();
-      while (pEvery > 0.0 && nextProbe <= sim.time()) nextProbe += pEvery;
+    const sph::DtLimits& L = sim.dtLimits();
+    if (!(dt >= run.min_dt_ratio * dt0) && !(sim.time() >= tEnd)) {
+      // The particle the limit comes from.
+      std::string who;
+      std::size_t worst = n;
+      double top = -1.0;
+      const bool force = std::string_view(L.limiting()) == "force";
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!P.isFluid(i)) continue;
+        double q = 0.0;
+        for (int d = 0; d < D; ++d) q += force ? P.a[d][i] * P.a[d][i] : P.v[d][i] * P.v[d][i];
+        if (q > top) top = q, worst = i;
+      }
+      if (worst < n) {
+        std::array<double, D> x{};
+        for (int d = 0; d < D; ++d) x[d] = P.x[d][worst];
+        who = fmt::format("; fluid particle id {} at {} m has the largest {} ({:.4g} {})",
+                          P.id[worst], vec<D>(x), force ? "|a|" : "speed", std::sqrt(top),
+                          force ? "m/s^2" : "m/s");
+      }
+      fail(kDtExit,
+           fmt::format("dt collapsed {}: the next dt {:.4g} s is below run.min_dt_ratio = {:g} of "
+                       "the first step's {:.4g} s, limited by {} (sound {:.3g}, force {:.3g}, "
+                       "viscous {:.3g}){}; {}",
+                       where, dt, run.min_dt_ratio, dt0, L.limiting(), L.sound, L.force, L.viscous,
+                       who, cause(dg.max_speed)));
     }
-    if (fEvery > 0.0 && sim.time() >= nextFrame) {
-      if (sim.time() < tEnd) writeFrame();
-      while (nextFrame <= sim.time()) nextFrame = static_cast<double>(++frameCount) * fEvery;
-      coupler.setStop(nextFrame);
-    }
-    const auto now = Clock::now();
-    const double since = std::chrono::duration<double>(now - lastReport).count();
-    if (since >= opt.progress_seconds) {
-      const double elapsed = std::chrono::duration<double>(now - start).count();
-      const double rate = static_cast<double>(sim.steps() - lastSteps) / since;
-      const double eta = elapsed * (tEnd - sim.time()) / std::max(sim.time(), 1e-300);
-      const auto dg = sim.diagnostics();
-      std::string notes;
-      if (implicit)
-        notes += fmt::format("  {:.1f} coupling iterations/step",
-                             static_cast<double>(intervalIterations) /
-                                 static_cast<double>(std::max<std::int64_t>(intervalSteps, 1)));
-      intervalIterations = intervalSteps = 0;
-      if (dg.lost_fluid)
-        notes += fmt::format("  ({} fluid particles lost through the domain)", dg.lost_fluid);
-      if (dg.penetrations)
-        notes +=
-            fmt::format("  (penetration in {} steps, nearest {:.2f} dp at t = {:.4f} s)",
-                        dg.penetrations, dg.closest_gap / params.numerics.spacing, dg.closest_time);
-      fmt::print("t = {:.4f}/{:g} s  dt = {:.3e} s  step {}  {:.0f} steps/s  ETA {}{}\n",
-                 sim.time(), tEnd, sim.nextDt(), sim.steps(), rate, duration(eta), notes);
+    if (!warnedSpeed && dg.max_speed > 0.1 * c0) {
+      warnedSpeed = true;
+      fmt::print(
+          "warning   {}: the fluid's max speed {:.4g} m/s exceeds c0/10 = {:.4g} m/s; density "
+          "errors grow as (v/c0)^2 beyond 1 %: raise fluid.sound_speed (c0 >= 10 v_max)\n",
+          where, dg.max_speed, 0.1 * c0);
       std::fflush(stdout);
-      lastReport = now;
-      lastSteps = sim.steps();
     }
+  };
+
+  SignalGuard signals;
+  auto lastReport = start;
+  auto lastCheckpoint = start;
+  std::int64_t lastSteps = sim.steps();
+  const std::int64_t steps0 = sim.steps();
+  const std::size_t n = sim.particles().size();
+  try {
+    while (sim.time() < tEnd) {
+      const double dt = sim.nextDt();
+      try {
+        coupler.step();
+      } catch (const fsi::Error& e) {
+        if (e.kind() != fsi::Error::Kind::Diverged) throw;
+        fail(kDivergedExit, fmt::format("the structure solver failed at step {}, t = {:.6g} s: {}",
+                                        sim.steps(), sim.time(), e.what()));
+      }
+      check();
+      bodies.accumulate(dt);
+      nodal.accumulate(dt);
+      iterationSum += coupler.iterations();
+      intervalIterations += coupler.iterations();
+      ++intervalSteps;
+      iterationMax = std::max<std::int64_t>(iterationMax, coupler.iterations());
+      if (!coupler.converged()) ++unconverged;
+      if (pEvery == 0.0 || sim.time() >= nextProbe) {
+        sample();
+        while (pEvery > 0.0 && nextProbe <= sim.time()) nextProbe += pEvery;
+      }
+      if (fEvery > 0.0 && sim.time() >= nextFrame) {
+        if (sim.time() < tEnd) writeFrame();
+        while (nextFrame <= sim.time()) nextFrame = static_cast<double>(++frameCount) * fEvery;
+        coupler.setStop(nextFrame);
+      }
+      const auto now = Clock::now();
+      const int signal = gSignal.load();
+      const bool byTime = ckSeconds > 0.0 &&
+                          std::chrono::duration<double>(now - lastCheckpoint).count() >= ckSeconds;
+      const bool bySteps = ckSteps > 0 && sim.steps() % ckSteps == 0;
+      if (sim.steps() % kGuardEvery == 0 || signal || byTime || bySteps) capture(good);
+      if ((signal || byTime || bySteps) && sim.time() < tEnd) {
+        const fs::path p = writeCheckpoint(good);
+        lastCheckpoint = Clock::now();
+        if (signal) {
+          std::fflush(stdout);
+          throw RunFailure(
+              128 + signal,
+              fmt::format("stopped by {} at step {}, t = {:.6g} s; checkpoint {}; continue with: "
+                          "sphfsi restart {}",
+                          signal == SIGINT ? "SIGINT" : "SIGTERM", sim.steps(), sim.time(),
+                          p.string(), p.string()));
+        }
+      }
+      const double since = std::chrono::duration<double>(now - lastReport).count();
+      if (since >= opt.progress_seconds) {
+        const double elapsed = std::chrono::duration<double>(now - start).count();
+        const double rate = static_cast<double>(sim.steps() - lastSteps) / since;
+        const double t0 = resume ? resume->real1("case/time") : 0.0;
+        const double eta = elapsed * (tEnd - sim.time()) / std::max(sim.time() - t0, 1e-300);
+        const auto dg = sim.diagnostics();
+        std::string notes;
+        if (implicit)
+          notes += fmt::format("  {:.1f} coupling iterations/step",
+                               static_cast<double>(intervalIterations) /
+                                   static_cast<double>(std::max<std::int64_t>(intervalSteps, 1)));
+        intervalIterations = intervalSteps = 0;
+        if (dg.lost_fluid)
+          notes += fmt::format("  ({} fluid particles lost through the domain)", dg.lost_fluid);
+        if (dg.penetrations)
+          notes += fmt::format("  (penetration in {} steps, nearest {:.2f} dp at t = {:.4f} s)",
+                               dg.penetrations, dg.closest_gap / params.numerics.spacing,
+                               dg.closest_time);
+        fmt::print("t = {:.4f}/{:g} s  dt = {:.3e} s  step {}  {:.0f} steps/s  ETA {}{}\n",
+                   sim.time(), tEnd, sim.nextDt(), sim.steps(), rate, duration(eta), notes);
+        std::fflush(stdout);
+        lastReport = now;
+        lastSteps = sim.steps();
+      }
+    }
+  } catch (const sph::io::WriteError& e) {
+    // The disk is full (or the folder read-only): the outputs written so far
+    // are whole up to the last checkpoint, which a restart cuts them back to.
+    const std::vector<fs::path> all = checkpointsIn(ckDir);
+    throw RunFailure(
+        kWriteExit,
+        fmt::format("{} (at step {}, t = {:.6g} s). The run stopped; frames and checkpoints "
+                    "written before are intact. {}",
+                    e.what(), sim.steps(), sim.time(),
+                    all.empty() ? std::string("No checkpoint was written yet: run it again.")
+                                : "Once there is space, continue with: sphfsi restart " +
+                                      all.back().string()));
   }
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-  writeFrame();
-  if (sim.time() > lastSample) sample();  // the end state, unless just written
+  try {
+    writeFrame();
+    if (sim.time() > lastSample) sample();  // the end state, unless just written
+  } catch (const sph::io::WriteError& e) {
+    throw RunFailure(kWriteExit, fmt::format("{} (writing the end state)", e.what()));
+  }
   const auto dg = sim.diagnostics();
+  const double stepsRun = static_cast<double>(std::max<std::int64_t>(sim.steps() - steps0, 1));
   fmt::print(
-      "done      t = {:.6g} s in {} steps, wall {:.2f} s, {:.3g} particle-steps/s "
+      "done      t = {:.6g} s in {} steps{}, wall {:.2f} s, {:.3g} particle-steps/s "
       "({:.3g} us per particle-step)\n",
-      sim.time(), sim.steps(), wall,
-      static_cast<double>(n) * static_cast<double>(sim.steps()) / wall,
-      1e6 * wall / (static_cast<double>(n) * static_cast<double>(sim.steps())));
+      sim.time(), sim.steps(),
+      resume ? fmt::format(" ({} since the restart)", sim.steps() - steps0) : std::string(), wall,
+      static_cast<double>(n) * stepsRun / wall, 1e6 * wall / (static_cast<double>(n) * stepsRun));
   if (coupler.structureCount() > 0)
     fmt::print(
         "coupling  {:.2f} s of the run's {:.2f} s ({:.2f} %): load sums, structure advance, "
@@ -463,7 +913,7 @@ void runD(const Case& cs, const RunOptions& opt) {
   else
     fmt::print("boundary  no penetration (nearest fluid-boundary pair never below {:g} dp)\n",
                sph::kPenetrationGap);
-  fmt::print("output    {} ({} frames){}\n", frames.collectionPath().string(), frames.frames(),
+  fmt::print("output    {} ({} frames){}\n", frames->collectionPath().string(), frames->frames(),
              probes ? ", probes.csv" : "");
 }
 
@@ -556,6 +1006,19 @@ void runCase(const Case& c, const RunOptions& opt) {
     runD<2>(c, opt);
   else
     runD<3>(c, opt);
+}
+
+std::filesystem::path findCheckpoint(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(path)) {
+    if (!fs::exists(path)) throw CaseError(path.string() + ": error: no such checkpoint");
+    return path;
+  }
+  const std::vector<fs::path> all = checkpointsIn(path / "checkpoints");
+  if (all.empty())
+    throw CaseError(path.string() + ": error: no checkpoints in " +
+                    (path / "checkpoints").string());
+  return all.back();
 }
 
 void benchCase(const Case& c, const BenchOptions& opt) {

@@ -1,18 +1,27 @@
 // sphfsi: runs a case file end to end.
 //
-//   sphfsi run CASE.toml [--output DIR] [--threads N]
+//   sphfsi run CASE.toml [--output DIR] [--threads N] [--checkpoint-every STEPS]
+//                        [--checkpoint-wall SECONDS]
+//   sphfsi restart CHECKPOINT.h5|RUN_DIR [--case CASE.toml] [--threads N]
 //   sphfsi check CASE.toml
 //   sphfsi bench CASE.toml [--steps N] [--repeat R] [--threads 1,2] [--spacing DP ...]
 //   sphfsi export-loads RUN --mesh MESH --format calculix [--time T] [--name N] [-o FILE]
 //
-// Exit codes: 0 success, 1 command-line error, 2 bad case file, 3 run failed.
+// Exit codes: 0 success, 1 command-line error, 2 bad case file or
+// checkpoint, 3 run failed otherwise, 4 a NaN or infinite value, 5
+// particles left the domain, 6 dt collapsed, 7 a structure's solver
+// diverged, 8 output could not be written (disk full); 130 and 143 stopped
+// by SIGINT and SIGTERM (a checkpoint written).
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fsi/Error.hpp>
+#include <fsi/StateBag.hpp>
+#include <fstream>
 #include <sph/Error.hpp>
+#include <sstream>
 #include <string>
 
 #include "CaseFile.hpp"
@@ -21,14 +30,24 @@
 
 namespace {
 
-sphfsi::app::Case load(const std::string& path) {
-  sphfsi::app::Case c = sphfsi::app::loadFullCase(path);
+sphfsi::app::Case validated(sphfsi::app::Case c, const std::string& path) {
   try {
     sph::validate(c.fluid);
   } catch (const sph::Error& e) {
     throw sphfsi::app::CaseError(path + ": error: " + e.what());
   }
   return c;
+}
+
+sphfsi::app::Case load(const std::string& path) {
+  return validated(sphfsi::app::loadFullCase(path), path);
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace
@@ -50,6 +69,39 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   run->add_option("--petsc", runOpt.petsc_options,
                   "PETSc options for the structure solvers, e.g. \"-structure_ts_type rk\"");
+  for (CLI::App* a : {run}) {
+    a->add_option("--checkpoint-every", runOpt.checkpoint_steps,
+                  "write a checkpoint every STEPS steps (0: not by steps; default: the case's "
+                  "run.checkpoint_steps)")
+        ->check(CLI::NonNegativeNumber);
+    a->add_option("--checkpoint-wall", runOpt.checkpoint_seconds,
+                  "write a checkpoint every SECONDS of wall time (0: not by time; default: the "
+                  "case's run.checkpoint_seconds)")
+        ->check(CLI::NonNegativeNumber);
+  }
+
+  std::string checkpointPath, restartCase;
+  auto* restart =
+      app.add_subcommand("restart", "continue a run from a checkpoint, appending to its outputs");
+  restart
+      ->add_option("checkpoint", checkpointPath,
+                   "a checkpoint (RUN/checkpoints/checkpoint_N.h5), or a run's folder (its newest)")
+      ->required();
+  restart->add_option("--case", restartCase,
+                      "a changed case file to continue with (default: the one the checkpoint "
+                      "holds); its particles and structures must be the checkpoint's");
+  restart->add_option("-t,--threads", runOpt.threads, "OpenMP threads (default: all)")
+      ->check(CLI::Range(1, 1024));
+  restart->add_option("--progress", runOpt.progress_seconds, "seconds between progress lines")
+      ->check(CLI::PositiveNumber);
+  restart
+      ->add_option("--checkpoint-every", runOpt.checkpoint_steps,
+                   "write a checkpoint every STEPS steps")
+      ->check(CLI::NonNegativeNumber);
+  restart
+      ->add_option("--checkpoint-wall", runOpt.checkpoint_seconds,
+                   "write a checkpoint every SECONDS of wall time")
+      ->check(CLI::NonNegativeNumber);
 
   auto* check = app.add_subcommand("check", "validate a case file without running it");
   check->add_option("case", casePath, "case file (TOML)")->required();
@@ -104,6 +156,46 @@ int main(int argc, char** argv) {
       return 3;
     }
   }
+  if (*restart) {
+    std::string where = checkpointPath;
+    try {
+      const std::filesystem::path ck = sphfsi::app::findCheckpoint(checkpointPath);
+      where = ck.string();
+      const fsi::StateBag bag = fsi::readStateBag(where);
+      const std::string path = restartCase.empty() ? bag.text("case/path") : restartCase;
+      const std::string text = restartCase.empty() ? bag.text("case/text") : fileText(restartCase);
+      if (!restartCase.empty() && !std::filesystem::exists(restartCase))
+        throw sphfsi::app::CaseError(restartCase + ": error: cannot open the case file");
+      const sphfsi::app::Case c = validated(sphfsi::app::parseFullCase(text, path), path);
+      if (c.fluid.dimension != bag.int1("case/dimension"))
+        throw sphfsi::app::CaseError(path + ": error: the case is " +
+                                     std::to_string(c.fluid.dimension) + "D, the checkpoint " +
+                                     std::to_string(bag.int1("case/dimension")) + "D");
+      runOpt.output = std::filesystem::absolute(ck).parent_path().parent_path();
+      runOpt.case_path = path;
+      runOpt.case_text = text;
+      runOpt.petsc_options = bag.text("case/petsc");
+      runOpt.resume = &bag;
+      sphfsi::app::runCase(c, runOpt);
+      return 0;
+    } catch (const sphfsi::app::CaseError& e) {
+      std::fflush(stdout);
+      fmt::print(stderr, "{}\n", e.what());
+      return 2;
+    } catch (const sphfsi::app::RunFailure& e) {
+      std::fflush(stdout);
+      fmt::print(stderr, "{}: {}: {}\n", where, e.code() >= 128 ? "stopped" : "error", e.what());
+      return e.code();
+    } catch (const fsi::Error& e) {
+      std::fflush(stdout);
+      fmt::print(stderr, "{}: error: {}\n", where, e.what());
+      return e.kind() == fsi::Error::Kind::Input ? 2 : 3;
+    } catch (const std::exception& e) {
+      std::fflush(stdout);
+      fmt::print(stderr, "{}: error: {}\n", where, e.what());
+      return 3;
+    }
+  }
   try {
     const sphfsi::app::Case c = load(casePath);
     const sph::CaseParams& params = c.fluid;
@@ -118,6 +210,8 @@ int main(int argc, char** argv) {
     if (*run) {
       runOpt.output = outDir.empty() ? std::filesystem::path("output") / params.name
                                      : std::filesystem::path(outDir);
+      runOpt.case_path = std::filesystem::absolute(casePath).lexically_normal().string();
+      runOpt.case_text = fileText(casePath);
       sphfsi::app::runCase(c, runOpt);
       return 0;
     }
@@ -127,6 +221,10 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     fmt::print(stderr, "{}\n", e.what());
     return 2;
+  } catch (const sphfsi::app::RunFailure& e) {
+    std::fflush(stdout);
+    fmt::print(stderr, "{}: {}: {}\n", casePath, e.code() >= 128 ? "stopped" : "error", e.what());
+    return e.code();
   } catch (const sph::Error& e) {
     std::fflush(stdout);
     fmt::print(stderr, "{}: error: {}\n", casePath, e.what());

@@ -7,9 +7,12 @@ set(FSI_SOURCES
   src/BodyParticles.cpp
   src/Coupler.cpp
   src/io/LoadsH5.cpp
+  src/io/StateBag.cpp
   src/solid/Element.cpp
   src/solid/SolidMesh.cpp
   src/solid/ElasticSolid.cpp
+  src/solid/Alpha2State.cpp
+  src/solid/NewtonFailure.cpp
   src/ElasticStructure.cpp
   src/io/SolidFrames.cpp
   src/external/SurfaceMesh.cpp

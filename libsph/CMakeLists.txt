@@ -13,7 +13,8 @@ set(SPH_SOURCES
   src/TimeStep.cpp
   src/Probes.cpp
   src/io/FrameWriter.cpp
-  src/io/CsvWriter.cpp)
+  src/io/CsvWriter.cpp
+  src/io/WriteGuard.cpp)
 # The static library the command and the tests link; the installed shared
 # one (sphfsi::sph, below) is built from the same sources.
 add_library(sph STATIC ${SPH_SOURCES})
@@ -23,9 +24,10 @@ target_link_libraries(sph
   PRIVATE sphfsi_options fmt::fmt VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_compile_options(sph PRIVATE -O3)
 # The neighbour-buffer fill copies many short runs: as memmove calls they
-# cost more than the pair loop itself.
+# cost more than the pair loop itself. (g++'s option; clang builds the fuzz
+# targets only.)
 set_source_files_properties(src/Simulation.cpp PROPERTIES
-  COMPILE_OPTIONS "-fno-tree-loop-distribute-patterns")
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fno-tree-loop-distribute-patterns>")
 
 if(SPHFSI_SHARED)
   add_library(sphfsi_sph SHARED ${SPH_SOURCES})

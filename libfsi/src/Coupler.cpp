@@ -3,6 +3,8 @@
 #include <deque>
 #include <fsi/Coupler.hpp>
 #include <fsi/Error.hpp>
+#include <fsi/StateBag.hpp>
+#include <string>
 
 #include "Relaxation.hpp"
 
@@ -110,6 +112,7 @@ void Coupler<D>::startWindow(std::size_t k, double dt) {
       mean.viscous.push_back(v);
     }
     s.setLoads(mean);
+    w.applied = std::move(mean);
   }
   for (auto* acc : {&w.impulseP, &w.impulseV}) std::fill(acc->begin(), acc->end(), Vec3{});
   w.span = 0.0;
@@ -319,6 +322,35 @@ void Coupler<D>::placeState() {
 template <int D>
 void Coupler<D>::gatherLoads() {
   if (structures_.empty()) return;
+  collectLoads();
+  for (std::size_t k = 0; k < structures_.size(); ++k) {
+    const InterfaceLoads& e = exchange_[k];
+    Window& w = windows_[k];
+    if (w.every == 1) {
+      structures_[k]->setLoads(e);
+      continue;
+    }
+    // Sub-cycled: the window's impulse per point (the step's loads times
+    // its dt; the initial loads count as none).
+    const double dt = sim_->steps() > 0 ? sim_->lastDt() : 0.0;
+    for (std::size_t i = 0; i < e.size(); ++i) {
+      const std::size_t j = e.point[i];
+      for (int d = 0; d < 3; ++d) {
+        w.impulseP[j][d] += dt * e.pressure[i][d];
+        w.impulseV[j][d] += dt * e.viscous[i][d];
+      }
+      w.position[j] = e.position[i];
+    }
+    w.span += dt;
+    if (sim_->steps() == 0) {  // the initial loads
+      structures_[k]->setLoads(e);
+      w.applied = e;
+    }
+  }
+}
+
+template <int D>
+void Coupler<D>::collectLoads() {
   const auto& P = sim_->particles();
   const auto& fp = sim_->structurePressureForce();
   const auto& fv = sim_->structureViscousForce();
@@ -347,24 +379,212 @@ void Coupler<D>::gatherLoads() {
       L.force[d] = L.force_pressure[d] + L.force_viscous[d];
       L.moment[d] = L.moment_pressure[d] + L.moment_viscous[d];
     }
+  }
+}
+
+namespace {
+
+std::vector<double> flat(const std::vector<Vec3>& v) {
+  std::vector<double> out;
+  out.reserve(3 * v.size());
+  for (const Vec3& x : v) out.insert(out.end(), x.begin(), x.end());
+  return out;
+}
+
+std::vector<Vec3> unflat(const StateBag& bag, const std::string& name, std::size_t n) {
+  const std::vector<double>& f = bag.real(name, 3 * n);
+  std::vector<Vec3> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = {f[3 * i], f[3 * i + 1], f[3 * i + 2]};
+  return out;
+}
+
+void putInterface(StateBag& bag, const std::string& p, const InterfaceState& s) {
+  bag.put(p + "position", flat(s.position));
+  bag.put(p + "velocity", flat(s.velocity));
+  bag.put(p + "ghost", flat(s.ghost));
+}
+
+InterfaceState getInterface(const StateBag& bag, const std::string& p) {
+  const std::size_t n = bag.real(p + "position").size() / 3;
+  return {unflat(bag, p + "position", n), unflat(bag, p + "velocity", n),
+          unflat(bag, p + "ghost", n)};
+}
+
+std::vector<std::int64_t> ints(const std::vector<std::size_t>& v) { return {v.begin(), v.end()}; }
+
+}  // namespace
+
+template <int D>
+void Coupler<D>::checkpoint(StateBag& bag) const {
+  typename sph::Simulation<D>::State f;
+  sim_->saveState(f);
+  const sph::Particles<D>& P = f.particles;
+  for (int d = 0; d < D; ++d) {
+    const std::string k = std::to_string(d);
+    bag.put("fluid/x" + k, P.x[d]);
+    bag.put("fluid/v" + k, P.v[d]);
+    bag.put("fluid/a" + k, P.a[d]);
+    bag.put("fluid/ghost" + k, P.ghost[d]);
+    bag.put("fluid/force_pressure" + k, f.fpress[d]);
+    bag.put("fluid/force_viscous" + k, f.fvisc[d]);
+  }
+  bag.put("fluid/rho", P.rho);
+  bag.put("fluid/drho", P.drho);
+  bag.put("fluid/mass", P.mass);
+  bag.putInts("fluid/kind", {P.kind.begin(), P.kind.end()});
+  bag.putInts("fluid/group", {P.group.begin(), P.group.end()});
+  bag.putInts("fluid/id", P.id);
+  bag.putInts("fluid/counters", {f.steps, static_cast<std::int64_t>(f.lost_fluid),
+                                 static_cast<std::int64_t>(f.lost_boundary),
+                                 static_cast<std::int64_t>(f.penetrations)});
+  bag.put("fluid/clock", {f.t, f.limits.sound, f.limits.force, f.limits.viscous, f.limits.cap,
+                          f.gap, f.closest, f.closest_time});
+  bag.putInt("coupler/structures", static_cast<std::int64_t>(structures_.size()));
+  std::string names;
+  for (std::size_t k = 0; k < structures_.size(); ++k) {
+    names += structures_[k]->name() + "\n";
+    bag.put("structure/" + std::to_string(k), structures_[k]->saveState());
+  }
+  bag.putText("coupler/structure_names", names);
+  bag.putReal("coupler/aitken_factor", omega_);
+  bag.putInt("coupler/iqn/steps", static_cast<std::int64_t>(relax_->past.size()));
+  for (std::size_t i = 0; i < relax_->past.size(); ++i) {
+    const auto& [V, W] = relax_->past[i];
+    const std::string p = "coupler/iqn/" + std::to_string(i) + "/";
+    const std::size_t n = V.empty() ? 0 : V.front().size();
+    bag.putInts(p + "shape", {static_cast<std::int64_t>(V.size()), static_cast<std::int64_t>(n)});
+    std::vector<double> v, w;
+    for (std::size_t c = 0; c < V.size(); ++c) {
+      v.insert(v.end(), V[c].begin(), V[c].end());
+      w.insert(w.end(), W[c].begin(), W[c].end());
+    }
+    bag.put(p + "V", std::move(v));
+    bag.put(p + "W", std::move(w));
+  }
+  for (std::size_t k = 0; k < windows_.size(); ++k) {
+    const Window& w = windows_[k];
+    if (w.every == 1) continue;
+    const std::string p = "coupler/window/" + std::to_string(k) + "/";
+    bag.put(p + "times", {w.t0, w.t1, w.span});
+    putInterface(bag, p + "s0/", w.s0);
+    putInterface(bag, p + "s1/", w.s1);
+    bag.put(p + "impulse_pressure", flat(w.impulseP));
+    bag.put(p + "impulse_viscous", flat(w.impulseV));
+    bag.put(p + "position", flat(w.position));
+    bag.putInts(p + "applied/point", ints(w.applied.point));
+    bag.put(p + "applied/position", flat(w.applied.position));
+    bag.put(p + "applied/pressure", flat(w.applied.pressure));
+    bag.put(p + "applied/viscous", flat(w.applied.viscous));
+  }
+}
+
+template <int D>
+void Coupler<D>::resume(const StateBag& bag) {
+  std::string names;
+  for (const auto& s : structures_) names += s->name() + "\n";
+  if (bag.int1("coupler/structures") != static_cast<std::int64_t>(structures_.size()) ||
+      bag.text("coupler/structure_names") != names)
+    throw Error(bag.source + ": its structures are not this case's", Error::Kind::Input);
+  typename sph::Simulation<D>::State f;
+  sph::Particles<D>& P = f.particles;
+  const std::size_t n = bag.real("fluid/rho").size();
+  for (int d = 0; d < D; ++d) {
+    const std::string k = std::to_string(d);
+    P.x[d] = bag.real("fluid/x" + k, n);
+    P.v[d] = bag.real("fluid/v" + k, n);
+    P.a[d] = bag.real("fluid/a" + k, n);
+    P.ghost[d] = bag.real("fluid/ghost" + k, n);
+    f.fpress[d] = bag.real("fluid/force_pressure" + k, n);
+    f.fvisc[d] = bag.real("fluid/force_viscous" + k, n);
+  }
+  P.rho = bag.real("fluid/rho", n);
+  P.drho = bag.real("fluid/drho", n);
+  P.mass = bag.real("fluid/mass", n);
+  for (const auto* field : {"fluid/kind", "fluid/group"}) {
+    const auto& v = bag.integers(field, n);
+    (field[6] == 'k' ? P.kind : P.group).assign(v.begin(), v.end());
+  }
+  P.id = bag.integers("fluid/id", n);
+  for (std::int64_t id : P.id)
+    if (id < 0 || static_cast<std::size_t>(id) >= pointById_.size())
+      throw Error(bag.source + ": a particle id out of this case's range", Error::Kind::Input);
+  const auto& c = bag.integers("fluid/counters", 4);
+  f.steps = c[0];
+  f.lost_fluid = static_cast<std::size_t>(c[1]);
+  f.lost_boundary = static_cast<std::size_t>(c[2]);
+  f.penetrations = static_cast<std::size_t>(c[3]);
+  const auto& t = bag.real("fluid/clock", 8);
+  f.t = t[0];
+  f.limits.sound = t[1];
+  f.limits.force = t[2];
+  f.limits.viscous = t[3];
+  f.limits.cap = t[4];
+  f.gap = t[5];
+  f.closest = t[6];
+  f.closest_time = t[7];
+  // The grid the particles are sorted on: a step ends with them sorted by
+  // cell, so the (stable) sort must leave them in their order.
+  f.grid = sim_->grid();
+  std::vector<std::uint32_t> order;
+  for (int d = 0; d < D; ++d)
+    for (double x : P.x[d])
+      if (!std::isfinite(x))
+        throw Error(bag.source + ": a particle position is not finite", Error::Kind::Input);
+  std::array<double, D> pos{};
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < D; ++d) pos[d] = P.x[d][i];
+    if (f.grid.cellOf(pos) < 0)
+      throw Error(bag.source + ": a particle outside this case's domain", Error::Kind::Input);
+  }
+  f.grid.sort(P.x, order);
+  for (std::size_t i = 0; i < order.size(); ++i)
+    if (order[i] != i)
+      throw Error(bag.source + ": its particles are not sorted by cell", Error::Kind::Input);
+  sim_->restoreState(f);
+  for (std::size_t k = 0; k < structures_.size(); ++k)
+    structures_[k]->restoreState(bag.real("structure/" + std::to_string(k)));
+  omega_ = bag.real1("coupler/aitken_factor");
+  relax_->past.clear();
+  const std::int64_t steps = bag.int1("coupler/iqn/steps");
+  for (std::int64_t i = 0; i < steps; ++i) {
+    const std::string p = "coupler/iqn/" + std::to_string(i) + "/";
+    const auto& shape = bag.integers(p + "shape", 2);
+    const auto m = static_cast<std::size_t>(shape[0]), len = static_cast<std::size_t>(shape[1]);
+    const auto& v = bag.real(p + "V", m * len);
+    const auto& w = bag.real(p + "W", m * len);
+    std::vector<std::vector<double>> V(m), W(m);
+    for (std::size_t col = 0; col < m; ++col) {
+      V[col].assign(v.begin() + static_cast<long>(col * len),
+                    v.begin() + static_cast<long>((col + 1) * len));
+      W[col].assign(w.begin() + static_cast<long>(col * len),
+                    w.begin() + static_cast<long>((col + 1) * len));
+    }
+    relax_->past.emplace_back(std::move(V), std::move(W));
+  }
+  collectLoads();
+  for (std::size_t k = 0; k < structures_.size(); ++k) {
     Window& w = windows_[k];
     if (w.every == 1) {
-      structures_[k]->setLoads(e);
+      structures_[k]->setLoads(exchange_[k]);  // as the last step left them
       continue;
     }
-    // Fluid sub-cycling: the window's impulse per point (the loads of this
-    // step act over this step's dt; at construction there is none yet).
-    const double dt = sim_->steps() > 0 ? sim_->lastDt() : 0.0;
-    for (std::size_t i = 0; i < e.size(); ++i) {
-      const std::size_t j = e.point[i];
-      for (int d = 0; d < 3; ++d) {
-        w.impulseP[j][d] += dt * e.pressure[i][d];
-        w.impulseV[j][d] += dt * e.viscous[i][d];
-      }
-      w.position[j] = e.position[i];
-    }
-    w.span += dt;
-    if (sim_->steps() == 0) structures_[k]->setLoads(e);  // the initial loads
+    const std::string p = "coupler/window/" + std::to_string(k) + "/";
+    const auto& times = bag.real(p + "times", 3);
+    w.t0 = times[0];
+    w.t1 = times[1];
+    w.span = times[2];
+    w.s0 = getInterface(bag, p + "s0/");
+    w.s1 = getInterface(bag, p + "s1/");
+    const std::size_t np = w.impulseP.size();
+    w.impulseP = unflat(bag, p + "impulse_pressure", np);
+    w.impulseV = unflat(bag, p + "impulse_viscous", np);
+    w.position = unflat(bag, p + "position", np);
+    const auto& pts = bag.integers(p + "applied/point");
+    w.applied.point.assign(pts.begin(), pts.end());
+    w.applied.position = unflat(bag, p + "applied/position", pts.size());
+    w.applied.pressure = unflat(bag, p + "applied/pressure", pts.size());
+    w.applied.viscous = unflat(bag, p + "applied/viscous", pts.size());
+    structures_[k]->setLoads(w.applied);
   }
 }
 

@@ -6,7 +6,8 @@ namespace sph::detail {
 
 template <int D>
 void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s,
-                   std::size_t& lostFluid, std::size_t& lostBoundary) {
+                   std::size_t& lostFluid, std::size_t& lostBoundary, LostParticle& last,
+                   double t) {
   const std::size_t n = P.size();
   std::size_t keep = 0;
   std::vector<std::uint32_t>& order = s.order;
@@ -17,10 +18,16 @@ void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s,
     if (grid.cellOf(pos) >= 0) {
       order.push_back(static_cast<std::uint32_t>(i));
       ++keep;
-    } else if (P.isFluid(i)) {
+      continue;
+    }
+    if (P.isFluid(i))
       ++lostFluid;
-    } else {
+    else
       ++lostBoundary;
+    last = LostParticle{P.id[i], P.kind[i], {}, {}, t};
+    for (int d = 0; d < D; ++d) {
+      last.x[d] = P.x[d][i];
+      last.v[d] = P.v[d][i];
     }
   }
   if (keep == n) return;
@@ -53,9 +60,9 @@ void sortByCell(Particles<D>& P, CellGrid<D>& grid, OrderingScratch& s) {
 }
 
 template void removeOutside<2>(Particles<2>&, const CellGrid<2>&, OrderingScratch&, std::size_t&,
-                               std::size_t&);
+                               std::size_t&, LostParticle&, double);
 template void removeOutside<3>(Particles<3>&, const CellGrid<3>&, OrderingScratch&, std::size_t&,
-                               std::size_t&);
+                               std::size_t&, LostParticle&, double);
 template void sortByCell<2>(Particles<2>&, CellGrid<2>&, OrderingScratch&);
 template void sortByCell<3>(Particles<3>&, CellGrid<3>&, OrderingScratch&);
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <sph/NeighborGrid.hpp>
 #include <sph/Particles.hpp>
+#include <sph/Simulation.hpp>
 #include <vector>
 
 namespace sph::detail {
@@ -22,10 +23,11 @@ struct OrderingScratch {
 };
 
 /// Removes the particles outside the grid, keeping the others in their
-/// order; adds the removed ones to lostFluid or lostBoundary by kind.
+/// order; adds the removed ones to lostFluid or lostBoundary by kind, and
+/// records the last one removed (at time t) in `last`.
 template <int D>
 void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s,
-                   std::size_t& lostFluid, std::size_t& lostBoundary);
+                   std::size_t& lostFluid, std::size_t& lostBoundary, LostParticle& last, double t);
 
 /// Sorts every field of the particles by cell (the grid's counting sort;
 /// stable, so equal cells keep their order).

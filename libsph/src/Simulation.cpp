@@ -8,6 +8,7 @@
 #include <sph/Kernel.hpp>
 #include <sph/Simulation.hpp>
 #include <sph/Viscosity.hpp>
+#include <sph/io/WriteGuard.hpp>
 #include <string>
 
 #include "BoundaryModel.hpp"
@@ -324,7 +325,7 @@ void Simulation<D>::endStep() {
   const double half = 0.5 * dt_;
   const double rho0 = eos_.rho0;
   const BoundaryModel<D>& bm = *I.boundary;
-  removeOutside(pts_, grid_, I.ordering, lost_fluid_, lost_boundary_);
+  removeOutside(pts_, grid_, I.ordering, lost_fluid_, lost_boundary_, lastLost_, t_);
   sortByCell(pts_, grid_, I.ordering);
   // 4. Forces at x^{n+1} with rho*, and the continuity rate at x^{n+1};
   //    the density is then corrected to the trapezoidal rule (second order).
@@ -345,6 +346,12 @@ void Simulation<D>::endStep() {
   // 6. The Shepard filter every N steps.
   const int every = params_.numerics.shepard_every;
   if (every > 0 && nsteps_ % every == 0) applyShepardFilter();
+  if (nsteps_ == io::faultNanStep())  // a test hook (sph/io/WriteGuard.hpp)
+    for (std::size_t i = 0; i < m; ++i)
+      if (pts_.isFluid(i)) {
+        pts_.v[0][i] = std::numeric_limits<double>::quiet_NaN();
+        break;
+      }
   phase_ = Phase::Ready;
 }
 
@@ -366,6 +373,7 @@ Diagnostics Simulation<D>::diagnostics() const {
   dg.penetrations = penetrations_;
   dg.closest_gap = closest_;
   dg.closest_time = closestTime_;
+  dg.last_lost = lastLost_;
   return dg;
 }
 

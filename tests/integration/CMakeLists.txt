@@ -4,7 +4,8 @@ add_executable(sph_integration_tests
   test_cli_run.cpp
   test_bodies.cpp
   test_solids.cpp
-  test_load_export.cpp)
+  test_load_export.cpp
+  test_restart.cpp)
 target_include_directories(sph_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(sph_integration_tests PRIVATE
   sphfsi_options sph::sph fsi::fsi sphfsi_case GTest::gtest_main VTK::IOXML VTK::CommonDataModel)

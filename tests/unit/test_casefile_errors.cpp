@@ -34,7 +34,7 @@ TEST(CaseFile, UnknownTopLevelKey) {
   EXPECT_CONTAINS(errorOf(text), at(text, "[numerik]") +
                                      "2: error: unknown key 'numerik' at top level (known: case, "
                                      "fluid, numerics, physics, fluid_block, wall, gate, domain, "
-                                     "output, probe, body, solid, load_mesh, petsc)");
+                                     "output, probe, body, solid, load_mesh, run, petsc)");
   const std::string bare = "title = \"x\"\n" + std::string(kMinimal2D);
   EXPECT_CONTAINS(errorOf(bare), "t.toml:1:1: error: unknown key 'title' at top level");
 }

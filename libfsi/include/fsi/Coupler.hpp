@@ -29,6 +29,7 @@ namespace fsi {
 namespace detail {
 struct IqnIls;
 }
+struct StateBag;
 
 /// Force and moment on a body, world frame, moment about its centre of mass.
 struct BodyLoads {
@@ -67,6 +68,22 @@ class LoadsAverage {
     return m;
   }
   void reset() { *this = LoadsAverage(); }
+  /// The sums as numbers (6 vectors, then the span), and back: a checkpoint.
+  std::vector<double> sums() const {
+    std::vector<double> s;
+    for (const Vec3* v : {&sum_.force, &sum_.moment, &sum_.force_pressure, &sum_.moment_pressure,
+                          &sum_.force_viscous, &sum_.moment_viscous})
+      s.insert(s.end(), v->begin(), v->end());
+    s.push_back(span_);
+    return s;
+  }
+  void setSums(const std::vector<double>& s) {
+    std::size_t i = 0;
+    for (Vec3* v : {&sum_.force, &sum_.moment, &sum_.force_pressure, &sum_.moment_pressure,
+                    &sum_.force_viscous, &sum_.moment_viscous})
+      for (double& x : *v) x = i < s.size() ? s[i++] : 0.0;
+    span_ = i < s.size() ? s[i] : 0.0;
+  }
 
  private:
   BodyLoads sum_{};
@@ -140,6 +157,17 @@ class Coupler {
   void save(Snapshot& s) const;
   void restore(const Snapshot& s);
 
+  /// Everything a restart needs, between steps: the fluid's particles and
+  /// counters ("fluid/..."), each structure's saveState() ("structure/k"),
+  /// the relaxation's factor and its reused IQN-ILS columns, and the fluid
+  /// sub-cycling windows ("coupler/..."). resume() puts it into a coupler
+  /// built from the same case (the neighbour grid is rebuilt from the
+  /// particles, which a step leaves sorted by cell), after which the steps
+  /// repeat the saved run's bit for bit. Throws fsi::Error (kind Input)
+  /// when the bag is not of this case.
+  void checkpoint(StateBag& bag) const;
+  void resume(const StateBag& bag);
+
  private:
   void explicitStep();
   void implicitStep();
@@ -151,6 +179,8 @@ class Coupler {
   /// The interface states in state_ onto the structure particles.
   void placeState();
   void gatherLoads();
+  /// The fluid's forces of the last evaluation into exchange_ and loads_.
+  void collectLoads();
   /// The interface points' positions and velocities, all structures, as one vector.
   void interfaceVector(std::vector<double>& x);
   void setInterfaceVector(const std::vector<double>& x);
@@ -182,6 +212,7 @@ class Coupler {
     InterfaceState s0, s1;
     std::vector<Vec3> impulseP, impulseV, position;
     double span = 0.0;
+    InterfaceLoads applied;  ///< the loads set on the structure for this window
   };
   std::vector<Window> windows_;
   /// Starts structure k's window at t^n (the fluid's step dt): loads

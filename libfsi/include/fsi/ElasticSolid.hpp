@@ -125,11 +125,14 @@ class ElasticSolid {
   double kineticEnergy() const;
   double strainEnergy() const;
 
-  /// Time, displacement and velocity as numbers. restoreState() of the
-  /// state saved just before the last advance() repeats that step exactly
-  /// (PETSc's TSRollBack keeps generalized-alpha's acceleration); any other
-  /// state restarts the integrator there (TSALPHA2 estimates the initial
-  /// acceleration again).
+  /// Time, displacement, velocity and generalized-alpha's acceleration
+  /// (with whether the next step restarts the integrator) as numbers.
+  /// restoreState() of the state saved just before the last advance()
+  /// repeats that step exactly (PETSc's TSRollBack); any other state (a
+  /// checkpoint's, in another process) is put back with its acceleration,
+  /// so that the next steps are the ones the saved run took, bit for bit.
+  /// (Under a -<prefix>ts_type other than alpha2 the integrator restarts
+  /// there instead.)
   Structure::State saveState() const;
   void restoreState(const Structure::State& s);
 

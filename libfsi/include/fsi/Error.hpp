@@ -11,11 +11,12 @@ class Error : public std::runtime_error {
  public:
   /// What went wrong, for callers that branch on it (the C API's codes).
   enum class Kind {
-    Run,    ///< the simulation failed (unstable, PETSc, I/O)
-    Input,  ///< a bad case file, mesh or parameter
-    Order,  ///< a call out of order (fsi::Participant)
-    Size,   ///< a buffer of the wrong size
-    Value   ///< a NaN or infinite input value
+    Run,      ///< the simulation failed (unstable, PETSc, I/O)
+    Input,    ///< a bad case file, mesh or parameter
+    Order,    ///< a call out of order (fsi::Participant)
+    Size,     ///< a buffer of the wrong size
+    Value,    ///< a NaN or infinite input value
+    Diverged  ///< a structure's solver did not converge (Newton diverged)
   };
   explicit Error(const std::string& what, Kind kind = Kind::Run)
       : std::runtime_error(what), kind_(kind) {}

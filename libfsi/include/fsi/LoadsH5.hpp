@@ -4,6 +4,7 @@
 /// (rows = samples, columns as named by the string attribute `columns`,
 /// comma-separated, first column `t`), appended during the run and flushed
 /// after every row, so a running or crashed case leaves a readable file.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,12 +13,19 @@ namespace fsi {
 
 class LoadsH5 {
  public:
+  /// A new file (an earlier one is replaced).
   LoadsH5(const std::string& path, const std::vector<std::string>& columns);
+  /// Resumes a file an earlier writer left with at least `rows` rows (a
+  /// restart): later rows are cut off and appending goes on from there.
+  /// Throws sph::io::WriteError when the file is not that writer's.
+  LoadsH5(const std::string& path, const std::vector<std::string>& columns, std::uint64_t rows);
   ~LoadsH5();
   LoadsH5(const LoadsH5&) = delete;
   LoadsH5& operator=(const LoadsH5&) = delete;
   /// Appends one row: t, then one value per column after `t`.
   void append(double t, const std::vector<double>& values);
+  /// Rows written so far.
+  std::uint64_t rows() const;
 
  private:
   struct Impl;

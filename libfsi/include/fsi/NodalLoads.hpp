@@ -45,6 +45,9 @@ class NodalLoads {
   /// its axes.
   void mean(std::vector<double>& nodal, std::array<double, 6>& total) const;
   void reset();
+  /// The sums since the last reset() as numbers, and back (a checkpoint).
+  std::vector<double> sums() const;
+  void setSums(const std::vector<double>& s);
 
  private:
   struct Tie {

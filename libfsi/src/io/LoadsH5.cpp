@@ -2,6 +2,7 @@
 
 #include <fsi/Error.hpp>
 #include <fsi/LoadsH5.hpp>
+#include <sph/io/WriteGuard.hpp>
 
 namespace fsi {
 
@@ -11,7 +12,7 @@ struct LoadsH5::Impl {
   hsize_t rows = 0, cols = 0;
 
   void check(bool ok, const char* what) const {
-    if (!ok) throw Error("HDF5 loads file " + path + ": " + what + " failed");
+    if (!ok) sph::io::throwWriteError(path, std::string("HDF5 ") + what + " failed");
   }
   ~Impl() {
     if (dset >= 0) H5Dclose(dset);
@@ -49,13 +50,47 @@ LoadsH5::LoadsH5(const std::string& path, const std::vector<std::string>& column
   I.check(w >= 0, "writing the columns attribute");
 }
 
+LoadsH5::LoadsH5(const std::string& path, const std::vector<std::string>& columns,
+                 std::uint64_t rows)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& I = *impl_;
+  I.path = path;
+  I.cols = columns.size() + 1;
+  auto fail = [&](const std::string& why) {
+    throw sph::io::WriteError("cannot resume " + path + ": " + why);
+  };
+  std::vector<std::string> had;
+  std::vector<std::vector<double>> old;
+  try {
+    readLoadsH5(path, had, old);
+  } catch (const Error& e) {
+    fail(e.what());
+  }
+  std::vector<std::string> want{"t"};
+  want.insert(want.end(), columns.begin(), columns.end());
+  if (had != want) fail("its columns are not this case's");
+  if (old.size() < rows)
+    fail("it has " + std::to_string(old.size()) + " rows, the checkpoint " + std::to_string(rows));
+  I.file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  I.check(I.file >= 0, "H5Fopen");
+  I.dset = H5Dopen2(I.file, "loads", H5P_DEFAULT);
+  I.check(I.dset >= 0, "H5Dopen2");
+  I.rows = rows;
+  const hsize_t dims[2] = {I.rows, I.cols};
+  I.check(H5Dset_extent(I.dset, dims) >= 0, "H5Dset_extent");
+  I.check(H5Fflush(I.file, H5F_SCOPE_LOCAL) >= 0, "H5Fflush");
+}
+
 LoadsH5::~LoadsH5() = default;
+
+std::uint64_t LoadsH5::rows() const { return impl_->rows; }
 
 void LoadsH5::append(double t, const std::vector<double>& values) {
   Impl& I = *impl_;
   if (values.size() + 1 != I.cols) throw Error("HDF5 loads file " + I.path + ": wrong row length");
   std::vector<double> row{t};
   row.insert(row.end(), values.begin(), values.end());
+  sph::io::beforeWrite(I.path);
   const hsize_t newdims[2] = {I.rows + 1, I.cols};
   I.check(H5Dset_extent(I.dset, newdims) >= 0, "H5Dset_extent");
   const hid_t fspace = H5Dget_space(I.dset);
@@ -66,7 +101,7 @@ void LoadsH5::append(double t, const std::vector<double>& values) {
   H5Sclose(mspace);
   H5Sclose(fspace);
   I.check(w >= 0, "H5Dwrite");
-  H5Fflush(I.file, H5F_SCOPE_LOCAL);
+  I.check(H5Fflush(I.file, H5F_SCOPE_LOCAL) >= 0, "H5Fflush");
   ++I.rows;
 }
 

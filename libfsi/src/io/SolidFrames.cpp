@@ -10,6 +10,7 @@
 #include <cmath>
 #include <fsi/Error.hpp>
 #include <fsi/SolidFrames.hpp>
+#include <sph/io/WriteGuard.hpp>
 
 namespace fsi {
 
@@ -75,15 +76,20 @@ void writeSolidFrame(const ElasticSolid& solid, const std::filesystem::path& fil
   grid->GetFieldData()->AddArray(time);
 
   const std::filesystem::path tmp = file.string() + ".tmp";
+  sph::io::beforeWrite(file);
   vtkNew<vtkXMLUnstructuredGridWriter> w;
   w->SetFileName(tmp.string().c_str());
   w->SetInputData(grid);
   w->SetDataModeToAppended();
   w->SetCompressorTypeToZLib();
-  if (w->Write() != 1) throw Error("cannot write solid frame " + tmp.string());
   std::error_code ec;
+  if (w->Write() != 1) {
+    std::filesystem::remove(tmp, ec);
+    throw sph::io::WriteError("cannot write solid frame " + file.string() +
+                              " (the disk full, or the folder not writable?)");
+  }
   std::filesystem::rename(tmp, file, ec);
-  if (ec) throw Error("cannot rename " + tmp.string() + ": " + ec.message());
+  if (ec) throw sph::io::WriteError("cannot rename " + tmp.string() + ": " + ec.message());
 }
 
 }  // namespace fsi

@@ -149,4 +149,21 @@ void writeCalculixLoads(std::ostream& out, int dim, const std::vector<std::int64
     }
 }
 
+std::vector<double> NodalLoads::sums() const {
+  std::vector<double> s(impulse_);
+  s.insert(s.end(), totalImpulse_.begin(), totalImpulse_.end());
+  s.push_back(span_);
+  return s;
+}
+
+void NodalLoads::setSums(const std::vector<double>& s) {
+  if (s.size() != impulse_.size() + 7)
+    throw Error("nodal loads: " + std::to_string(s.size()) + " saved sums for " +
+                    std::to_string(impulse_.size() + 7),
+                Error::Kind::Input);
+  std::copy(s.begin(), s.begin() + static_cast<long>(impulse_.size()), impulse_.begin());
+  for (std::size_t k = 0; k < 6; ++k) totalImpulse_[k] = s[impulse_.size() + k];
+  span_ = s.back();
+}
+
 }  // namespace fsi

@@ -6,7 +6,9 @@
 #include <set>
 
 #include "../petsc/Petsc.hpp"
+#include "Alpha2State.hpp"
 #include "Element.hpp"
+#include "NewtonFailure.hpp"
 
 namespace fsi {
 
@@ -616,11 +618,12 @@ void ElasticSolid::setState(std::span<const double> u0, std::span<const double> 
     throw Error("solid '" + I.p.name + "': setState needs " + std::to_string(I.ndof) +
                 " displacements and velocities");
   Structure::State s;
-  s.push_back(
-      std::numeric_limits<double>::quiet_NaN());  // matches no save: the integrator restarts
+  s.push_back(std::numeric_limits<double>::quiet_NaN());  // matches no save
   s.push_back(I.t);
+  s.push_back(1.0);  // the integrator restarts
   s.insert(s.end(), u0.begin(), u0.end());
   s.insert(s.end(), v0.begin(), v0.end());
+  s.resize(3 + 3 * I.ndof, 0.0);
   restoreState(s);
 }
 
@@ -641,19 +644,22 @@ void ElasticSolid::advance(double dt) {
     const char* text = nullptr;
     PetscErrorMessage(ierr, &text, nullptr);
     throw Error("solid '" + I.p.name + "': the step at t = " + std::to_string(I.t) +
-                " s did not converge (" + (text ? text : "PETSc error") +
-                "): Newton diverged (load too large for the step, or the mesh tangled); try a "
-                "smaller step, or -" +
-                I.p.options_prefix + "snes_monitor to see it");
+                    " s did not converge (" + (text ? text : "PETSc error") +
+                    "): Newton diverged (load too large for the step, or the mesh tangled); try a "
+                    "smaller step, or -" +
+                    I.p.options_prefix + "snes_monitor to see it" +
+                    newtonFailureNote(I.ts, I.p.mesh, I.ndof),
+                Error::Kind::Diverged);
   }
   I.checkCall(ierr, "TSStep");
   TSConvergedReason reason;
   check(TSGetConvergedReason(I.ts, &reason), "TSGetConvergedReason");
   if (reason < 0)
     throw Error("solid '" + I.p.name + "': the step at t = " + std::to_string(I.t) +
-                " s did not converge (Newton diverged: load too large for the step, or the "
-                "mesh tangled); try a smaller step or -" +
-                I.p.options_prefix + "snes_monitor");
+                    " s did not converge (Newton diverged: load too large for the step, or the "
+                    "mesh tangled); try a smaller step or -" +
+                    I.p.options_prefix + "snes_monitor" + newtonFailureNote(I.ts, I.p.mesh, I.ndof),
+                Error::Kind::Diverged);
   SNES snes = nullptr;
   check(TSGetSNES(I.ts, &snes), "TSGetSNES");
   PetscInt its = 0;
@@ -789,12 +795,15 @@ double ElasticSolid::strainEnergy() const {
 Structure::State ElasticSolid::saveState() const {
   const Impl& I = *impl_;
   Structure::State s;
-  s.reserve(2 + 2 * I.ndof);
+  s.reserve(3 + 3 * I.ndof);
   I.saveSerial += 1.0;
   s.push_back(I.saveSerial);
   s.push_back(I.t);
+  s.push_back(1.0);  // the next step restarts the integrator, unless:
   s.insert(s.end(), I.u.begin(), I.u.end());
   s.insert(s.end(), I.v.begin(), I.v.end());
+  s.resize(3 + 3 * I.ndof, 0.0);
+  if (saveAlpha2Acceleration(I.ts, I.ndof, s.data() + 3 + 2 * I.ndof)) s[2] = 0.0;
   I.lastSaveSerial = I.saveSerial;
   I.stepsSinceSave = 0;
   return s;
@@ -803,22 +812,28 @@ Structure::State ElasticSolid::saveState() const {
 void ElasticSolid::restoreState(const Structure::State& s) {
   using petsc::check;
   Impl& I = *impl_;
-  if (s.size() != 2 + 2 * I.ndof)
+  if (s.size() != 3 + 3 * I.ndof)
     throw Error("solid '" + I.p.name + "': a saved state of " + std::to_string(s.size()) +
                 " numbers does not fit this solid");
   const bool sameSave = s[0] == I.lastSaveSerial;
   if (sameSave && I.stepsSinceSave == 0) return;  // nothing moved since
-  std::copy(s.begin() + 2, s.begin() + 2 + static_cast<long>(I.ndof), I.u.begin());
-  std::copy(s.begin() + 2 + static_cast<long>(I.ndof), s.end(), I.v.begin());
+  std::copy(s.begin() + 3, s.begin() + 3 + static_cast<long>(I.ndof), I.u.begin());
+  std::copy(s.begin() + 3 + static_cast<long>(I.ndof),
+            s.begin() + 3 + 2 * static_cast<long>(I.ndof), I.v.begin());
   I.t = s[1];
   if (sameSave && I.stepsSinceSave == 1) {
     check(TSRollBack(I.ts), "TSRollBack");  // keeps the step's starting acceleration
   } else {
+    // Another state (a checkpoint's): the saved acceleration goes where
+    // TSALPHA2 takes the next step's starting one from, so the steps go on
+    // as they would have; without one, the integrator restarts there.
+    if (std::isfinite(s[0])) I.saveSerial = std::max(I.saveSerial, s[0]);
     Impl::fromStd(I.u, I.X);
     Impl::fromStd(I.v, I.V);
     check(TSSetTime(I.ts, I.t), "TSSetTime");
     check(TS2SetSolution(I.ts, I.X, I.V), "TS2SetSolution");
-    check(TSRestartStep(I.ts), "TSRestartStep");
+    if (!(s[2] == 0.0 && loadAlpha2Acceleration(I.ts, I.ndof, s.data() + 3 + 2 * I.ndof)))
+      check(TSRestartStep(I.ts), "TSRestartStep");
   }
   I.stepsSinceSave = 0;
 }

@@ -23,6 +23,14 @@ struct DtLimits {
   const char* limiting() const;
 };
 
+/// The last particle removed for leaving the domain (id -1: none yet).
+struct LostParticle {
+  std::int64_t id = -1;
+  std::int32_t kind = 0;           ///< sph::Kind as integer
+  std::array<double, 3> x{}, v{};  ///< where it was and its velocity (may be NaN)
+  double t = 0.0;                  ///< [s]
+};
+
 /// Global sums for checks and progress.
 struct Diagnostics {
   std::size_t fluid_particles = 0;
@@ -44,6 +52,7 @@ struct Diagnostics {
   std::size_t penetrations = 0;
   double closest_gap = 0.0;   ///< [m], infinite if none
   double closest_time = 0.0;  ///< [s]
+  LostParticle last_lost;     ///< the last particle removed for leaving the domain
 };
 
 namespace detail {
@@ -139,6 +148,10 @@ class Simulation {
   double h() const { return h_; }
   const Box& domain() const { return domain_; }
   Diagnostics diagnostics() const;
+  /// Fluid particles removed for leaving the domain so far, and the last
+  /// particle removed (cheap, unlike diagnostics()).
+  std::size_t lostFluid() const { return lost_fluid_; }
+  const LostParticle& lastLost() const { return lastLost_; }
   /// Bytes held by particles, grid and per-thread buffers.
   std::size_t bytes() const;
 
@@ -203,6 +216,7 @@ class Simulation {
   std::int64_t nsteps_ = 0;
   DtLimits limits_;
   std::size_t lost_fluid_ = 0, lost_boundary_ = 0;
+  LostParticle lastLost_;
   double gap_ = 0.0;  // nearest fluid-boundary pair of the last evaluation
   std::size_t penetrations_ = 0;
   double closest_ = std::numeric_limits<double>::infinity(), closestTime_ = 0.0;

@@ -10,9 +10,12 @@
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cerrno>
 #include <fstream>
+#include <set>
 #include <sph/Error.hpp>
 #include <sph/io/FrameWriter.hpp>
+#include <sph/io/WriteGuard.hpp>
 
 namespace sph::io {
 
@@ -35,6 +38,37 @@ FrameWriter::FrameWriter(fs::path dir, std::string base)
       ++removed_;
     }
   }
+}
+
+FrameWriter::FrameWriter(fs::path dir, std::string base, Continue)
+    : dir_(std::move(dir)), base_(std::move(base)) {
+  std::error_code ec;
+  fs::create_directories(dir_ / "frames", ec);
+  if (ec) throw Error("cannot create " + (dir_ / "frames").string() + ": " + ec.message());
+}
+
+void FrameWriter::resume(std::vector<Entry> entries, std::size_t frames) {
+  entries_ = std::move(entries);
+  particleFrames_ = frames;
+  std::set<std::string> listed;
+  for (const Entry& e : entries_) listed.insert(fs::path(e.file).filename().string());
+  const std::string prefix = base_ + "_";
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir_ / "frames")) {
+    const std::string name = e.path().filename().string();
+    const auto ext = e.path().extension();
+    const bool ours =
+        name.rfind(prefix, 0) == 0 && (ext == ".vtp" || ext == ".vtu" || ext == ".tmp");
+    if (ours && !listed.count(name)) {
+      fs::remove(e.path(), ec);
+      if (ec)
+        throw Error("cannot remove the frame " + e.path().string() +
+                    " written after the "
+                    "checkpoint: " +
+                    ec.message());
+    }
+  }
+  writeCollection();
 }
 
 template <int D>
@@ -99,15 +133,20 @@ void FrameWriter::write(const Simulation<D>& sim) {
   const std::string rel = fmt::format("frames/{}_{:06d}.vtp", base_, particleFrames_);
   // Written to a temporary name, then renamed: a frame is complete or absent.
   const fs::path tmp = dir_ / (rel + ".tmp");
+  beforeWrite(dir_ / rel);
   vtkNew<vtkXMLPolyDataWriter> w;
   w->SetFileName(tmp.string().c_str());
   w->SetInputData(poly);
   w->SetDataModeToAppended();
   w->SetCompressorTypeToZLib();
-  if (w->Write() != 1) throw Error("cannot write frame " + tmp.string());
   std::error_code ec;
+  if (w->Write() != 1) {
+    fs::remove(tmp, ec);
+    throw WriteError("cannot write frame " + (dir_ / rel).string() +
+                     " (the disk full, or the folder not writable?)");
+  }
   fs::rename(tmp, dir_ / rel, ec);
-  if (ec) throw Error("cannot rename " + tmp.string() + ": " + ec.message());
+  if (ec) throw WriteError("cannot rename " + tmp.string() + ": " + ec.message());
   entries_.push_back({sim.time(), 0, rel});
   ++particleFrames_;
   writeCollection();
@@ -121,9 +160,11 @@ void FrameWriter::addDataset(double t, int part, const std::string& rel) {
 void FrameWriter::writeCollection() const {
   const fs::path final = collectionPath();
   const fs::path tmp = final.string() + ".tmp";
+  beforeWrite(final);
   {
+    errno = 0;
     std::ofstream o(tmp);
-    if (!o) throw Error("cannot write " + tmp.string());
+    if (!o) throwWriteError(tmp, "cannot open it");
     o << "<?xml version=\"1.0\"?>\n"
          "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
          "  <Collection>\n";
@@ -131,9 +172,19 @@ void FrameWriter::writeCollection() const {
       o << fmt::format("    <DataSet timestep=\"{:.9g}\" group=\"\" part=\"{}\" file=\"{}\"/>\n",
                        e.t, e.part, e.file);
     o << "  </Collection>\n</VTKFile>\n";
-    if (!o) throw Error("error writing " + tmp.string());
+    o.flush();
+    if (!o) {
+      const int e = errno;
+      o.close();
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      errno = e;
+      throwWriteError(final, "");
+    }
   }
-  fs::rename(tmp, final);
+  std::error_code ec;
+  fs::rename(tmp, final, ec);
+  if (ec) throw WriteError("cannot rename " + tmp.string() + ": " + ec.message());
 }
 
 template void FrameWriter::write<2>(const Simulation<2>&);

@@ -17,6 +17,23 @@ class FrameWriter {
   /// into the same folder) are removed; removedFrames() says how many.
   FrameWriter(std::filesystem::path dir, std::string base);
 
+  /// One dataset of the collection: its time, part and file (relative to
+  /// the run's folder).
+  struct Entry {
+    double t;
+    int part;
+    std::string file;
+  };
+  /// For a restart: a writer that removes nothing, then resume() with the
+  /// entries() and frames() of the writer being continued.
+  struct Continue {};
+  FrameWriter(std::filesystem::path dir, std::string base, Continue);
+  /// Takes the collection of the run being continued: the frame files of
+  /// this base that it does not list (written after its checkpoint) are
+  /// removed, and the .pvd is rewritten.
+  void resume(std::vector<Entry> entries, std::size_t frames);
+  const std::vector<Entry>& entries() const { return entries_; }
+
   /// Writes one frame: points with velocity, pressure, density, kind
   /// (fluid = 0, wall = 1, structure = 2), id and body (the structure
   /// particles' [[body]] index, else -1), and the simulated time as field
@@ -45,11 +62,6 @@ class FrameWriter {
   void writeCollection() const;
   std::filesystem::path dir_;
   std::string base_;
-  struct Entry {
-    double t;
-    int part;
-    std::string file;  ///< relative to dir_
-  };
   std::vector<Entry> entries_;
   std::size_t particleFrames_ = 0;
   std::size_t removed_ = 0;
