@@ -354,3 +354,33 @@ TEST(Failure, StructureNewtonDivergenceStopsTheRun) {
                 {"the structure solver failed at step", "solid 'gate'", "did not converge",
                  "at the last Newton iterate element"});
 }
+
+// A restart from something that is not a checkpoint of the case: exit code
+// 2 and a message naming the file; nothing written.
+TEST(Restart, BadCheckpointsAreRefusedWithTheReason) {
+  const fs::path dir = outDir("bad");
+  fs::create_directories(dir / "checkpoints");
+  const fs::path junk = dir / "checkpoints" / "checkpoint_000000001.h5";
+  std::ofstream(junk) << "not HDF5\n";
+  const fs::path log = dir.string() + ".log";
+  EXPECT_EQ(runSphfsi({"restart", junk.string()}, log), 2);
+  EXPECT_NE(slurp(log).find(junk.string() + ": error: not a checkpoint"), std::string::npos)
+      << slurp(log);
+  EXPECT_EQ(runSphfsi({"restart", (dir / "nothing").string()}, log), 2);
+  EXPECT_NE(slurp(log).find("no such checkpoint"), std::string::npos) << slurp(log);
+  fs::remove(junk);
+  EXPECT_EQ(runSphfsi({"restart", dir.string()}, log), 2);
+  EXPECT_NE(slurp(log).find("no checkpoints in"), std::string::npos) << slurp(log);
+  // A checkpoint of the floating box continued with a case of another body.
+  const fs::path box = makeCase("floating_box2d", "box_bad", kBox);
+  const fs::path run = outDir("bad_run");
+  ASSERT_EQ(runSphfsi({"run", box.string(), "-o", run.string(), "--checkpoint-every", "50"},
+                      run.string() + ".log"),
+            0);
+  const fs::path other = makeCase("floating_box2d", "box_renamed",
+                                  {{"spacing = 0.005", "spacing = 0.01"},
+                                   {"end_time = 4.0", "end_time = 0.15"},
+                                   {"name = \"box\"", "name = \"crate\""}});
+  EXPECT_EQ(runSphfsi({"restart", run.string(), "--case", other.string()}, log), 2);
+  EXPECT_NE(slurp(log).find("its structures are not this case's"), std::string::npos) << slurp(log);
+}

@@ -410,6 +410,39 @@ TEST(ElasticSolid, SaveAndRestoreRepeatAStepBitForBit) {
   for (std::size_t i = 0; i < first.size(); ++i) ASSERT_EQ(first[i], s.displacement()[i]) << i;
 }
 
+// A checkpoint: a fresh solid (another process's, in a restart) given the
+// saved state goes on bit for bit as the saved one does, because the state
+// carries generalized-alpha's acceleration; restarting the integrator
+// there instead (the state without it) gives other numbers.
+TEST(ElasticSolid, AFreshSolidGivenASavedStateGoesOnBitForBit) {
+  SolidParams p = cantilever2d(10, 1, MaterialParams::Model::StVenantKirchhoff);
+  ElasticSolid a(p);
+  const auto loads = fsi::tractionLoads(a.mesh(), "xmax", {0, -200.0, 0});
+  a.setNodalForces(loads);
+  for (int i = 0; i < 5; ++i) a.advance(1e-3);
+  const auto saved = a.saveState();
+  EXPECT_EQ(saved[2], 0.0);  // an acceleration to carry on from
+  for (int i = 0; i < 3; ++i) a.advance(1e-3);
+  ElasticSolid b(p);
+  b.setNodalForces(loads);
+  b.restoreState(saved);
+  for (int i = 0; i < 3; ++i) b.advance(1e-3);
+  for (std::size_t i = 0; i < a.dofs(); ++i) {
+    ASSERT_EQ(a.displacement()[i], b.displacement()[i]) << i;
+    ASSERT_EQ(a.velocity()[i], b.velocity()[i]) << i;
+  }
+  auto restarted = saved;
+  restarted[2] = 1.0;  // "restart the integrator here"
+  ElasticSolid c(p);
+  c.setNodalForces(loads);
+  c.restoreState(restarted);
+  for (int i = 0; i < 3; ++i) c.advance(1e-3);
+  bool differs = false;
+  for (std::size_t i = 0; i < a.dofs(); ++i)
+    differs = differs || a.velocity()[i] != c.velocity()[i];
+  EXPECT_TRUE(differs);
+}
+
 TEST(ElasticSolid, BadParametersAreRejectedWithTheReason) {
   SolidParams p = cantilever2d(2, 1, MaterialParams::Model::Linear);
   p.material.poisson_ratio = 0.5;
