@@ -230,12 +230,22 @@ double TomlReader::toNumber(const toml::node& n, std::string_view key) const {
   return v;
 }
 
+namespace {
+/// ": <the physical reason>" of a fluid parameter's range, or "".
+std::string why(const Table& t, std::string_view key) {
+  if (t.section.empty()) return "";
+  const std::string_view r = sph::paramReason(t.section + "." + std::string(key));
+  return r.empty() ? std::string() : ": " + std::string(r);
+}
+}  // namespace
+
 std::optional<double> TomlReader::number(const Table& t, std::string_view key) const {
   const sph::Range& r = spec(t, key).range;
   const toml::node* n = t.get(key);
   if (n == nullptr) return std::nullopt;
   const double v = toNumber(*n, t.keyOf(key));
-  if (!r.contains(v)) failKey(*n, t.keyOf(key), fmt::format("must be {}, got {}", r.describe(), v));
+  if (!r.contains(v))
+    failKey(*n, t.keyOf(key), fmt::format("must be {}, got {}{}", r.describe(), v, why(t, key)));
   return v;
 }
 
@@ -257,7 +267,7 @@ std::optional<std::int64_t> TomlReader::integer(const Table& t, std::string_view
   if (v < lo || v > hi) {
     const std::string range =
         (hi == INT_MAX && v < lo) ? fmt::format(">= {}", lo) : fmt::format("in [{}, {}]", lo, hi);
-    failKey(*n, t.keyOf(key), fmt::format("must be {}, got {}", range, v));
+    failKey(*n, t.keyOf(key), fmt::format("must be {}, got {}{}", range, v, why(t, key)));
   }
   return v;
 }

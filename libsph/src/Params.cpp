@@ -41,51 +41,79 @@ std::string Range::describe() const {
 const std::vector<ParamRange>& paramRanges() {
   using P = const CaseParams&;
   static const std::vector<ParamRange> table{
-      {"fluid.density", kPositive, [](P p) { return one(p.fluid.rho0); }},
-      {"fluid.gamma", {1.0, kInf, true, false}, [](P p) { return one(p.fluid.gamma); }},
-      {"fluid.sound_speed", kPositive, [](P p) { return opt(p.fluid.sound.c0); }},
-      {"fluid.bulk_modulus", kPositive, [](P p) { return opt(p.fluid.sound.k0); }},
-      {"fluid.max_velocity", kPositive, [](P p) { return opt(p.fluid.sound.max_velocity); }},
-      {"fluid.viscosity", kNonNegative, [](P p) { return one(p.fluid.viscosity); }},
-      {"fluid.q1", kNonNegative, [](P p) { return one(p.fluid.q1); }},
-      {"fluid.q2", kNonNegative, [](P p) { return one(p.fluid.q2); }},
-      {"fluid.boundary_viscosity", kUnit, [](P p) { return one(p.fluid.boundary_viscosity); }},
-      {"numerics.spacing", kPositive, [](P p) { return one(p.numerics.spacing); }},
-      {"numerics.h_factor", {1.0, 3.0, false, false}, [](P p) { return one(p.numerics.h_factor); }},
-      {"numerics.cfl", {0.0, 1.0, true, false}, [](P p) { return one(p.numerics.cfl); }},
-      {"numerics.max_dt", kNonNegative, [](P p) { return one(p.numerics.max_dt); }},
+      {"fluid.density", kPositive, [](P p) { return one(p.fluid.rho0); },
+       "the rest density rho0 is a mass per volume"},
+      {"fluid.gamma",
+       {1.0, kInf, true, false},
+       [](P p) { return one(p.fluid.gamma); },
+       "Murnaghan's exponent: above 1 the pressure stiffens under compression (7 for water)"},
+      {"fluid.sound_speed", kPositive, [](P p) { return opt(p.fluid.sound.c0); },
+       "c0 sets k0 = rho0 c0^2 / gamma and the step; the method needs c0 >= 10 v_max"},
+      {"fluid.bulk_modulus", kPositive, [](P p) { return opt(p.fluid.sound.k0); },
+       "k0 = rho0 c0^2 / gamma, a stiffness"},
+      {"fluid.max_velocity", kPositive, [](P p) { return opt(p.fluid.sound.max_velocity); },
+       "the flow's largest expected speed: c0 = 10 max_velocity"},
+      {"fluid.viscosity", kNonNegative, [](P p) { return one(p.fluid.viscosity); },
+       "a negative viscosity would feed the flow energy"},
+      {"fluid.q1", kNonNegative, [](P p) { return one(p.fluid.q1); },
+       "artificial viscosity dissipates; a negative Q1 would feed the flow energy"},
+      {"fluid.q2", kNonNegative, [](P p) { return one(p.fluid.q2); },
+       "artificial viscosity dissipates; a negative Q2 would feed the flow energy"},
+      {"fluid.boundary_viscosity", kUnit, [](P p) { return one(p.fluid.boundary_viscosity); },
+       "a fraction of the artificial viscosity between fluid and boundary"},
+      {"numerics.spacing", kPositive, [](P p) { return one(p.numerics.spacing); },
+       "the particle spacing dp sets h = h_factor dp, which must be positive"},
+      {"numerics.h_factor",
+       {1.0, 3.0, false, false},
+       [](P p) { return one(p.numerics.h_factor); },
+       "h = h_factor dp: below 1 a particle has too few neighbours, above 3 the support holds "
+       "hundreds"},
+      {"numerics.cfl",
+       {0.0, 1.0, true, false},
+       [](P p) { return one(p.numerics.cfl); },
+       "the Courant number: above 1 the explicit step is unstable"},
+      {"numerics.max_dt", kNonNegative, [](P p) { return one(p.numerics.max_dt); },
+       "a cap on dt (0: none)"},
       {"numerics.shepard_every",
        {0.0, double(INT_MAX), false, false},
-       [](P p) { return one(p.numerics.shepard_every); }},
-      {"numerics.density_diffusion", kUnit, [](P p) { return one(p.numerics.density_diffusion); }},
-      {"numerics.end_time", kPositive, [](P p) { return one(p.numerics.end_time); }},
+       [](P p) { return one(p.numerics.shepard_every); },
+       "steps between Shepard filters (0: off)"},
+      {"numerics.density_diffusion", kUnit, [](P p) { return one(p.numerics.density_diffusion); },
+       "the diffusion coefficient delta (0.1 recommended)"},
+      {"numerics.end_time", kPositive, [](P p) { return one(p.numerics.end_time); },
+       "the run must last some time"},
       {"wall.layers",
        {1.0, 10.0, false, false},
-       [](P p) {
-         return each(p.walls, [](const WallSpec& w, auto& v) { v.push_back(w.layers); });
-       }},
+       [](P p) { return each(p.walls, [](const WallSpec& w, auto& v) { v.push_back(w.layers); }); },
+       "boundary particle layers: at least 1 (3 cover the kernel support 2h = 2.6 dp)"},
       {"gate.speed", kPositive,
        [](P p) {
          return each(p.gates, [](const GateSpec& g, auto& v) {
            if (g.motion == GateSpec::Motion::Lift) v.push_back(g.speed);
          });
-       }},
+       },
+       "a lifting gate moves"},
       {"gate.start_time", kNonNegative,
        [](P p) {
          return each(p.gates, [](const GateSpec& g, auto& v) { v.push_back(g.start_time); });
-       }},
+       },
+       "a time of the run"},
       {"probe.min_height", kNonNegative,
        [](P p) {
          return each(p.probes, [](const ProbeSpec& q, auto& v) { v.push_back(q.min_height); });
-       }},
+       },
+       "a height of fluid"},
       {"probe.radius", kNonNegative,
        [](P p) {
          return each(p.probes, [](const ProbeSpec& q, auto& v) {
            if (q.type == ProbeSpec::Type::WallPressure) v.push_back(q.radius);
          });
-       }},
-      {"output.frame_interval", kNonNegative, [](P p) { return one(p.output.frame_interval); }},
-      {"output.probe_interval", kNonNegative, [](P p) { return one(p.output.probe_interval); }},
+       },
+       "a distance"},
+      {"output.frame_interval", kNonNegative, [](P p) { return one(p.output.frame_interval); },
+       "a time between frames (0: first and last only)"},
+      {"output.probe_interval", kNonNegative, [](P p) { return one(p.output.probe_interval); },
+       "a time between samples (0: every step)"},
   };
   return table;
 }
@@ -96,12 +124,18 @@ const Range& paramRange(std::string_view key) {
   throw Error(fmt::format("paramRange: no parameter '{}'", key));
 }
 
+std::string_view paramReason(std::string_view key) {
+  for (const ParamRange& r : paramRanges())
+    if (key == r.key) return r.why;
+  return {};
+}
+
 void validate(const CaseParams& p) {
   require(p.dimension == 2 || p.dimension == 3, "case.dimension must be 2 or 3");
   for (const ParamRange& r : paramRanges())
     for (double v : r.values(p))
       require(r.range.contains(v),
-              fmt::format("{} must be {}, got {}", r.key, r.range.describe(), v));
+              fmt::format("{} must be {}, got {}: {}", r.key, r.range.describe(), v, r.why));
   const auto& f = p.fluid;
   const int given = int(f.sound.c0.has_value()) + int(f.sound.k0.has_value()) +
                     int(f.sound.max_velocity.has_value());

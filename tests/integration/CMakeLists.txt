@@ -19,7 +19,7 @@ gtest_discover_tests(sph_integration_tests PROPERTIES LABELS integration TIMEOUT
 # nothing written. The expected messages are listed in bad_cases/README.md.
 set(bad_unknown_key "unknown_key.toml:11:1: error: unknown key 'numerics.spacng' in [numerics] (known: spacing, kernel, h_factor, cfl, max_dt, shepard_every, density_diffusion, boundary, end_time); did you mean 'spacing'?")
 set(bad_wrong_type "wrong_type.toml:12:11: error: key 'numerics.spacing': expected a number, got a string")
-set(bad_out_of_range "out_of_range.toml:15:7: error: key 'numerics.cfl': must be in (0, 1], got 1.5")
+set(bad_out_of_range "out_of_range.toml:15:7: error: key 'numerics.cfl': must be in (0, 1], got 1.5: the Courant number: above 1 the explicit step is unstable")
 set(bad_syntax_error "syntax_error.toml:12:10: error:")
 set(bad_missing_key "missing_key.toml:10:1: error: missing key 'numerics.end_time'")
 set(bad_solid_bad_mesh "solid_bad_mesh.toml:15:8: error: key 'solid[0].mesh': mesh file")

@@ -176,16 +176,26 @@ TEST(Params, ValidateChecksEveryRangeOfTheTable) {
   };
   sph::CaseParams q = p;
   q.fluid.q1 = -1.0;
-  EXPECT_EQ(message(q), "fluid.q1 must be >= 0, got -1");
+  // The range, the value and the physical reason.
+  EXPECT_EQ(message(q),
+            "fluid.q1 must be >= 0, got -1: artificial viscosity dissipates; a negative Q1 would "
+            "feed the flow energy");
   q = p;
   q.walls[0].layers = 11;
-  EXPECT_EQ(message(q), "wall.layers must be in [1, 10], got 11");
+  EXPECT_EQ(message(q),
+            "wall.layers must be in [1, 10], got 11: boundary particle layers: at least 1 (3 "
+            "cover the kernel support 2h = 2.6 dp)");
   q = p;
   q.gates[0].speed = 0.0;
-  EXPECT_EQ(message(q), "gate.speed must be > 0, got 0");
+  EXPECT_EQ(message(q), "gate.speed must be > 0, got 0: a lifting gate moves");
   q = p;
   q.numerics.cfl = std::nan("");
-  EXPECT_EQ(message(q), "numerics.cfl must be in (0, 1], got nan");
+  EXPECT_EQ(message(q),
+            "numerics.cfl must be in (0, 1], got nan: the Courant number: above 1 the explicit "
+            "step is unstable");
+  // Every range has its reason.
+  for (const sph::ParamRange& r : sph::paramRanges())
+    EXPECT_GT(std::string(r.why).size(), 5u) << r.key;
 }
 
 std::string errorOf(const std::string& text) {

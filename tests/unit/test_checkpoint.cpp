@@ -21,6 +21,7 @@ namespace {
 fs::path temp(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("sphfsi_ckpt_" + name);
   fs::remove_all(p);
+  fs::remove_all(p.string() + ".tmp");
   return p;
 }
 

@@ -162,8 +162,12 @@ struct ParamRange {
   /// entry for a key of an array of tables, none where it does not apply
   /// (an unset option, a gate's speed unless it lifts).
   std::vector<double> (*values)(const CaseParams&);
+  /// Why the range is what it is (the physical reason), for the message.
+  const char* why = "";
 };
 const std::vector<ParamRange>& paramRanges();
+/// The reason of a parameter's range ("" for a key the table lacks).
+std::string_view paramReason(std::string_view key);
 /// The range of `key`; throws sph::Error for a key the table lacks.
 const Range& paramRange(std::string_view key);
 
