@@ -43,7 +43,7 @@ module sphfsi
             fsi_write_velocities, fsi_advance, fsi_read_forces, fsi_max_time_step_size, &
             fsi_fluid_time_step_size, fsi_is_coupling_ongoing, fsi_time, &
             fsi_requires_writing_checkpoint, fsi_requires_reading_checkpoint, fsi_iterations, &
-            fsi_finalize
+            fsi_write_checkpoint, fsi_read_checkpoint, fsi_finalize
 
   interface
     function c_last_error() bind(c, name="fsi_last_error") result(s)
@@ -120,6 +120,12 @@ module sphfsi
       integer(c_size_t), value :: n
       integer(c_int) :: r
     end function
+    function c_path(p, path) bind(c) result(r)
+      import :: c_ptr, c_int, c_char
+      type(c_ptr), value :: p
+      character(kind=c_char), intent(in) :: path(*)
+      integer(c_int) :: r
+    end function
     function c_get_double(p, x) bind(c) result(r)
       import :: c_ptr, c_int, c_double
       type(c_ptr), value :: p
@@ -131,6 +137,8 @@ module sphfsi
   ! The C functions of those shapes, bound by name.
   procedure(c_simple), bind(c, name="fsi_initialize") :: c_initialize
   procedure(c_simple), bind(c, name="fsi_finalize") :: c_finalize
+  procedure(c_path), bind(c, name="fsi_write_checkpoint") :: c_write_checkpoint
+  procedure(c_path), bind(c, name="fsi_read_checkpoint") :: c_read_checkpoint
   procedure(c_simple), bind(c, name="fsi_is_coupling_ongoing") :: c_is_coupling_ongoing
   procedure(c_simple), bind(c, name="fsi_requires_writing_checkpoint") :: c_requires_writing
   procedure(c_simple), bind(c, name="fsi_requires_reading_checkpoint") :: c_requires_reading
@@ -331,6 +339,23 @@ contains
     integer(c_int) :: m
     status = c_iterations(p%handle, m)
     n = m
+  end subroutine
+
+  ! Restart: between time windows, the fluid's whole state to an HDF5 file
+  ! (fsi::Participant::writeCheckpoint); read into a new participant of the
+  ! same case and mesh after fsi_initialize.
+  subroutine fsi_write_checkpoint(p, path, status)
+    type(fsi_participant), intent(in) :: p
+    character(len=*), intent(in) :: path
+    integer, intent(out) :: status
+    status = c_write_checkpoint(p%handle, c_string(path))
+  end subroutine
+
+  subroutine fsi_read_checkpoint(p, path, status)
+    type(fsi_participant), intent(inout) :: p
+    character(len=*), intent(in) :: path
+    integer, intent(out) :: status
+    status = c_read_checkpoint(p%handle, c_string(path))
   end subroutine
 
   subroutine fsi_finalize(p, status)

@@ -447,20 +447,7 @@ void Coupler<D>::checkpoint(StateBag& bag) const {
   }
   bag.putText("coupler/structure_names", names);
   bag.putReal("coupler/aitken_factor", omega_);
-  bag.putInt("coupler/iqn/steps", static_cast<std::int64_t>(relax_->past.size()));
-  for (std::size_t i = 0; i < relax_->past.size(); ++i) {
-    const auto& [V, W] = relax_->past[i];
-    const std::string p = "coupler/iqn/" + std::to_string(i) + "/";
-    const std::size_t n = V.empty() ? 0 : V.front().size();
-    bag.putInts(p + "shape", {static_cast<std::int64_t>(V.size()), static_cast<std::int64_t>(n)});
-    std::vector<double> v, w;
-    for (std::size_t c = 0; c < V.size(); ++c) {
-      v.insert(v.end(), V[c].begin(), V[c].end());
-      w.insert(w.end(), W[c].begin(), W[c].end());
-    }
-    bag.put(p + "V", std::move(v));
-    bag.put(p + "W", std::move(w));
-  }
+  detail::saveReuse(*relax_, bag, "coupler/iqn/");
   for (std::size_t k = 0; k < windows_.size(); ++k) {
     const Window& w = windows_[k];
     if (w.every == 1) continue;
@@ -544,23 +531,7 @@ void Coupler<D>::resume(const StateBag& bag) {
   for (std::size_t k = 0; k < structures_.size(); ++k)
     structures_[k]->restoreState(bag.real("structure/" + std::to_string(k)));
   omega_ = bag.real1("coupler/aitken_factor");
-  relax_->past.clear();
-  const std::int64_t steps = bag.int1("coupler/iqn/steps");
-  for (std::int64_t i = 0; i < steps; ++i) {
-    const std::string p = "coupler/iqn/" + std::to_string(i) + "/";
-    const auto& shape = bag.integers(p + "shape", 2);
-    const auto m = static_cast<std::size_t>(shape[0]), len = static_cast<std::size_t>(shape[1]);
-    const auto& v = bag.real(p + "V", m * len);
-    const auto& w = bag.real(p + "W", m * len);
-    std::vector<std::vector<double>> V(m), W(m);
-    for (std::size_t col = 0; col < m; ++col) {
-      V[col].assign(v.begin() + static_cast<long>(col * len),
-                    v.begin() + static_cast<long>((col + 1) * len));
-      W[col].assign(w.begin() + static_cast<long>(col * len),
-                    w.begin() + static_cast<long>((col + 1) * len));
-    }
-    relax_->past.emplace_back(std::move(V), std::move(W));
-  }
+  detail::loadReuse(*relax_, bag, "coupler/iqn/");
   collectLoads();
   for (std::size_t k = 0; k < structures_.size(); ++k) {
     Window& w = windows_[k];

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <fsi/StateBag.hpp>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -70,6 +72,44 @@ struct IqnIls {
     return true;
   }
 };
+
+/// The reused IQN-ILS columns into a checkpoint under `prefix`, and back.
+inline void saveReuse(const IqnIls& r, StateBag& bag, const std::string& prefix) {
+  bag.putInt(prefix + "steps", static_cast<std::int64_t>(r.past.size()));
+  for (std::size_t i = 0; i < r.past.size(); ++i) {
+    const auto& [V, W] = r.past[i];
+    const std::string p = prefix + std::to_string(i) + "/";
+    const std::size_t n = V.empty() ? 0 : V.front().size();
+    bag.putInts(p + "shape", {static_cast<std::int64_t>(V.size()), static_cast<std::int64_t>(n)});
+    std::vector<double> v, w;
+    for (std::size_t c = 0; c < V.size(); ++c) {
+      v.insert(v.end(), V[c].begin(), V[c].end());
+      w.insert(w.end(), W[c].begin(), W[c].end());
+    }
+    bag.put(p + "V", std::move(v));
+    bag.put(p + "W", std::move(w));
+  }
+}
+
+inline void loadReuse(IqnIls& r, const StateBag& bag, const std::string& prefix) {
+  r.past.clear();
+  const std::int64_t steps = bag.int1(prefix + "steps");
+  for (std::int64_t i = 0; i < steps; ++i) {
+    const std::string p = prefix + std::to_string(i) + "/";
+    const auto& shape = bag.integers(p + "shape", 2);
+    const auto m = static_cast<std::size_t>(shape[0]), len = static_cast<std::size_t>(shape[1]);
+    const auto& v = bag.real(p + "V", m * len);
+    const auto& w = bag.real(p + "W", m * len);
+    std::vector<std::vector<double>> V(m), W(m);
+    for (std::size_t c = 0; c < m; ++c) {
+      V[c].assign(v.begin() + static_cast<long>(c * len),
+                  v.begin() + static_cast<long>((c + 1) * len));
+      W[c].assign(w.begin() + static_cast<long>(c * len),
+                  w.begin() + static_cast<long>((c + 1) * len));
+    }
+    r.past.emplace_back(std::move(V), std::move(W));
+  }
+}
 
 /// Aitken's dynamic factor from the last two residuals r and rPrev and the
 /// last factor (Kuettler & Wall 2008), clamped to [-2, 2]; unchanged when

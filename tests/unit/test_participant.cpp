@@ -113,6 +113,22 @@ TEST(CApi, ErrorCodesAndMessages) {
   EXPECT_NE(std::string(fsi_last_error()).find("node 1 component y is nan"), std::string::npos);
   EXPECT_EQ(fsi_read_forces(p, f, 8), FSI_OK);
   EXPECT_STREQ(fsi_last_error(), "");
+  // A checkpoint through the C API: written, and read into another.
+  const std::string ck = ::testing::TempDir() + "/sphfsi_capi_ckpt.h5";
+  EXPECT_EQ(fsi_write_checkpoint(p, nullptr), FSI_ERROR_VALUE);
+  ASSERT_EQ(fsi_advance(p, 1e-4), FSI_OK);
+  ASSERT_EQ(fsi_write_checkpoint(p, ck.c_str()), FSI_OK) << fsi_last_error();
+  fsi_participant* q = nullptr;
+  ASSERT_EQ(fsi_create(kCase.c_str(), &q), FSI_OK);
+  ASSERT_EQ(fsi_set_interface_mesh(q, kCorners.data(), 4, kSegments.data(), 4, nullptr), FSI_OK);
+  ASSERT_EQ(fsi_initialize(q), FSI_OK);
+  EXPECT_EQ(fsi_read_checkpoint(q, "/nonexistent.h5"), FSI_ERROR_INPUT);
+  ASSERT_EQ(fsi_read_checkpoint(q, ck.c_str()), FSI_OK) << fsi_last_error();
+  double tp = 0, tq = 1;
+  fsi_time(p, &tp);
+  fsi_time(q, &tq);
+  EXPECT_EQ(tp, tq);
+  fsi_destroy(q);
   EXPECT_EQ(fsi_finalize(p), FSI_OK);
   EXPECT_EQ(fsi_finalize(p), FSI_ERROR_ORDER);
   fsi_destroy(p);
@@ -243,6 +259,77 @@ TEST(Participant, ImplicitWindowsConverge) {
   // The two implicit schemes solve the same fixed point: their heaves agree
   // to the tolerance (1e-6 of the displacement, times a margin of 10).
   EXPECT_NEAR(yIqn, yAitken, 1e-5 * std::abs(yAitken));
+}
+
+/// The spring plate driven for windows [from, to) of the loop above (a
+/// plate state (y, vy) carried in and out), the forces of each window
+/// appended to `forces`.
+void drive(fsi::Participant& p, int from, int to, double& y, double& vy,
+           std::vector<double>& forces) {
+  std::vector<double> f(8), u(8, 0.0), v(8, 0.0);
+  const double m = 0.3, k = 2000.0, g = 9.81;
+  double ySaved = y, vSaved = vy;
+  const double dt = 2e-4;
+  for (int n = from; n < to;) {
+    if (p.requiresWritingCheckpoint()) ySaved = y, vSaved = vy;
+    p.readForces(f);
+    const double fy = f[1] + f[3] + f[5] + f[7];
+    const double w = std::sqrt(k / m), yeq = (fy - m * g) / k, d = y - yeq;
+    y = yeq + d * std::cos(w * dt) + (vy / w) * std::sin(w * dt);
+    vy = vy * std::cos(w * dt) - d * w * std::sin(w * dt);
+    for (int i = 1; i < 8; i += 2) u[i] = y, v[i] = vy;
+    p.writeDisplacements(u);
+    p.writeVelocities(v);
+    p.advance(dt);
+    if (p.requiresReadingCheckpoint()) {
+      y = ySaved, vy = vSaved;
+      continue;
+    }
+    forces.insert(forces.end(), f.begin(), f.end());
+    ++n;
+  }
+}
+
+// A restart of a coupled external code: the participant's checkpoint at
+// window 15 of 30 (the plate's state saved beside it), read into a new
+// participant, gives the same forces and heave for windows 15-30 to the
+// bit, explicit and implicit (IQN-ILS, whose reused columns are part of
+// the checkpoint).
+TEST(Participant, CheckpointRestartRepeatsTheWindowsBitForBit) {
+  for (auto scheme :
+       {fsi::InterfaceOptions::Coupling::Explicit, fsi::InterfaceOptions::Coupling::IqnIls}) {
+    fsi::InterfaceOptions o;
+    o.coupling = scheme;
+    o.tolerance = 1e-6;
+    const std::string ck = ::testing::TempDir() + "/sphfsi_participant_ckpt.h5";
+    std::vector<double> whole, first, resumed;
+    double y = 0, vy = 0, y15 = 0, v15 = 0;
+    {
+      fsi::Participant p(kCase, o);
+      p.setInterfaceMesh(kCorners, kSegments);
+      p.initialize();
+      drive(p, 0, 15, y, vy, first);
+      p.writeCheckpoint(ck);
+      y15 = y, v15 = vy;
+      drive(p, 15, 30, y, vy, whole);
+    }
+    const double yEnd = y;
+    fsi::Participant q(kCase, o);
+    q.setInterfaceMesh(kCorners, kSegments);
+    q.initialize();
+    q.readCheckpoint(ck);
+    y = y15, vy = v15;
+    drive(q, 15, 30, y, vy, resumed);
+    ASSERT_EQ(whole.size(), resumed.size());
+    for (std::size_t i = 0; i < whole.size(); ++i) ASSERT_EQ(whole[i], resumed[i]) << i;
+    EXPECT_EQ(y, yEnd);
+    // Not another mesh's checkpoint.
+    fsi::Participant r(kCase, o);
+    r.setInterfaceMesh(std::vector<double>{0.15, 0.06, 0.25, 0.06, 0.2, 0.12},
+                       std::vector<std::int64_t>{0, 1, 1, 2, 2, 0});
+    r.initialize();
+    EXPECT_ERROR(r.readCheckpoint(ck), Input, "a checkpoint of 4 interface nodes");
+  }
 }
 
 }  // namespace

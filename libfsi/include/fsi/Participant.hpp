@@ -132,6 +132,19 @@ class Participant {
   /// Sub-iterations of the last completed window (1 when explicit).
   int iterations() const;
 
+  /// Restart. Between time windows (not while iterating one): writes the
+  /// fluid's whole state, this participant's (the interface nodes' states
+  /// and loads, the relaxation's history) and the case's bodies' and
+  /// solids' to an HDF5 file, through a temporary file renamed when
+  /// complete. Save your structure's state at the same time.
+  void writeCheckpoint(const std::string& path) const;
+  /// A new participant of the same case, interface mesh and options, after
+  /// initialize(): takes the state of a checkpoint; with your structure
+  /// put back to its state of then, the windows that follow repeat the
+  /// saved run's bit for bit. Throws fsi::Error (kind Input) when the file
+  /// is not a checkpoint of this case and mesh.
+  void readCheckpoint(const std::string& path);
+
   /// Ends the coupling; every later call throws.
   void finalize();
 

@@ -76,6 +76,11 @@ int fsi_time(const fsi_participant* p, double* t);
 int fsi_requires_writing_checkpoint(fsi_participant* p);
 int fsi_requires_reading_checkpoint(fsi_participant* p);
 int fsi_iterations(const fsi_participant* p, int* iterations);
+/* Restart (fsi::Participant::writeCheckpoint, readCheckpoint): between
+   time windows, the fluid's whole state to an HDF5 file; read into a new
+   participant of the same case and mesh after fsi_initialize. */
+int fsi_write_checkpoint(const fsi_participant* p, const char* path);
+int fsi_read_checkpoint(fsi_participant* p, const char* path);
 int fsi_finalize(fsi_participant* p);
 
 #ifdef __cplusplus

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fsi/Coupler.hpp>
 #include <fsi/Participant.hpp>
+#include <fsi/StateBag.hpp>
 #include <optional>
 #include <sph/Error.hpp>
 #include <sph/io/FrameWriter.hpp>
@@ -445,6 +446,50 @@ bool Participant::isCouplingOngoing() const {
 double Participant::time() const {
   impl_->require(Stage::Initialized, "time()");
   return impl_->iteration > 0 ? impl_->windowStart : impl_->now();
+}
+
+void Participant::writeCheckpoint(const std::string& path) const {
+  const Impl& m = *impl_;
+  m.require(Stage::Initialized, "writeCheckpoint()");
+  if (m.iteration > 0)
+    throw Error("writeCheckpoint(): only between time windows (this one is being iterated)",
+                Error::Kind::Order);
+  translated("writeCheckpoint()", [&] {
+    StateBag bag;
+    m.with([&](const auto& c) { c.checkpoint(bag); });
+    bag.putInts("participant/counts",
+                {static_cast<std::int64_t>(m.nodeCount()), m.dim, m.frameCount, m.iterations});
+    bag.put("participant/clock", {m.nextFrame, m.omega});
+    detail::saveReuse(m.relax, bag, "participant/iqn/");
+    writeStateBag(bag, path);
+  });
+}
+
+void Participant::readCheckpoint(const std::string& path) {
+  Impl& m = *impl_;
+  m.require(Stage::Initialized, "readCheckpoint()");
+  if (m.iteration > 0)
+    throw Error("readCheckpoint(): only between time windows (this one is being iterated)",
+                Error::Kind::Order);
+  translated("readCheckpoint()", [&] {
+    const StateBag bag = readStateBag(path);
+    const auto& n = bag.integers("participant/counts", 4);
+    if (n[0] != static_cast<std::int64_t>(m.nodeCount()) || n[1] != m.dim)
+      throw Error(path + ": a checkpoint of " + std::to_string(n[0]) + " interface nodes in " +
+                      std::to_string(n[1]) + "D; this participant has " +
+                      std::to_string(m.nodeCount()) + " in " + std::to_string(m.dim) + "D",
+                  Error::Kind::Input);
+    m.with([&](auto& c) { c.resume(bag); });
+    m.frameCount = n[2];
+    m.iterations = static_cast<int>(n[3]);
+    const auto& clock = bag.real("participant/clock", 2);
+    m.nextFrame = clock[0];
+    m.omega = clock[1];
+    detail::loadReuse(m.relax, bag, "participant/iqn/");
+    m.with([&](auto& c) { m.setStop(c, m.endTime()); });
+    m.needWrite = m.opt.coupling != InterfaceOptions::Coupling::Explicit;
+    m.needRead = false;
+  });
 }
 
 bool Participant::requiresWritingCheckpoint() {

@@ -193,6 +193,20 @@ int fsi_iterations(const fsi_participant* p, int* iterations) {
               [&](const fsi::Participant& q) { *iterations = q.iterations(); });
 }
 
+int fsi_write_checkpoint(const fsi_participant* p, const char* path) {
+  return call(p, "fsi_write_checkpoint", [&](const fsi::Participant& q) {
+    if (!path) throw fsi::Error("fsi_write_checkpoint: path is NULL", fsi::Error::Kind::Value);
+    q.writeCheckpoint(path);
+  });
+}
+
+int fsi_read_checkpoint(fsi_participant* p, const char* path) {
+  return call(p, "fsi_read_checkpoint", [&](fsi::Participant& q) {
+    if (!path) throw fsi::Error("fsi_read_checkpoint: path is NULL", fsi::Error::Kind::Value);
+    q.readCheckpoint(path);
+  });
+}
+
 int fsi_finalize(fsi_participant* p) {
   return call(p, "fsi_finalize", [](fsi::Participant& q) { q.finalize(); });
 }
