@@ -21,6 +21,7 @@
 #include <fsi/StateBag.hpp>
 #include <fstream>
 #include <sph/Error.hpp>
+#include <sph/io/WriteGuard.hpp>
 #include <sstream>
 #include <string>
 
@@ -41,6 +42,33 @@ sphfsi::app::Case validated(sphfsi::app::Case c, const std::string& path) {
 
 sphfsi::app::Case load(const std::string& path) {
   return validated(sphfsi::app::loadFullCase(path), path);
+}
+
+/// Prints the message of the exception being handled (`where`: the case
+/// file or checkpoint it concerns) and returns the exit code.
+int failed(const std::string& where) {
+  std::fflush(stdout);
+  try {
+    throw;
+  } catch (const sphfsi::app::CaseError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return 2;
+  } catch (const sphfsi::app::RunFailure& e) {
+    fmt::print(stderr, "{}: {}: {}\n", where, e.code() >= 128 ? "stopped" : "error", e.what());
+    return e.code();
+  } catch (const fsi::Error& e) {
+    fmt::print(stderr, "{}: error: {}\n", where, e.what());
+    return e.kind() == fsi::Error::Kind::Input ? 2 : 3;
+  } catch (const sph::io::WriteError& e) {
+    fmt::print(stderr, "{}: error: {}\n", where, e.what());
+    return sphfsi::app::kWriteExit;
+  } catch (const sph::Error& e) {
+    fmt::print(stderr, "{}: error: {}\n", where, e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "{}: internal error: {}\n", where, e.what());
+    return 3;
+  }
 }
 
 std::string fileText(const std::string& path) {
@@ -69,16 +97,14 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   run->add_option("--petsc", runOpt.petsc_options,
                   "PETSc options for the structure solvers, e.g. \"-structure_ts_type rk\"");
-  for (CLI::App* a : {run}) {
-    a->add_option("--checkpoint-every", runOpt.checkpoint_steps,
+  run->add_option("--checkpoint-every", runOpt.checkpoint_steps,
                   "write a checkpoint every STEPS steps (0: not by steps; default: the case's "
                   "run.checkpoint_steps)")
-        ->check(CLI::NonNegativeNumber);
-    a->add_option("--checkpoint-wall", runOpt.checkpoint_seconds,
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--checkpoint-wall", runOpt.checkpoint_seconds,
                   "write a checkpoint every SECONDS of wall time (0: not by time; default: the "
                   "case's run.checkpoint_seconds)")
-        ->check(CLI::NonNegativeNumber);
-  }
+      ->check(CLI::NonNegativeNumber);
 
   std::string checkpointPath, restartCase;
   auto* restart =
@@ -178,22 +204,8 @@ int main(int argc, char** argv) {
       runOpt.resume = &bag;
       sphfsi::app::runCase(c, runOpt);
       return 0;
-    } catch (const sphfsi::app::CaseError& e) {
-      std::fflush(stdout);
-      fmt::print(stderr, "{}\n", e.what());
-      return 2;
-    } catch (const sphfsi::app::RunFailure& e) {
-      std::fflush(stdout);
-      fmt::print(stderr, "{}: {}: {}\n", where, e.code() >= 128 ? "stopped" : "error", e.what());
-      return e.code();
-    } catch (const fsi::Error& e) {
-      std::fflush(stdout);
-      fmt::print(stderr, "{}: error: {}\n", where, e.what());
-      return e.kind() == fsi::Error::Kind::Input ? 2 : 3;
-    } catch (const std::exception& e) {
-      std::fflush(stdout);
-      fmt::print(stderr, "{}: error: {}\n", where, e.what());
-      return 3;
+    } catch (...) {
+      return failed(where);
     }
   }
   try {
@@ -217,25 +229,7 @@ int main(int argc, char** argv) {
     }
     sphfsi::app::benchCase(c, benchOpt);
     return 0;
-  } catch (const sphfsi::app::CaseError& e) {
-    std::fflush(stdout);
-    fmt::print(stderr, "{}\n", e.what());
-    return 2;
-  } catch (const sphfsi::app::RunFailure& e) {
-    std::fflush(stdout);
-    fmt::print(stderr, "{}: {}: {}\n", casePath, e.code() >= 128 ? "stopped" : "error", e.what());
-    return e.code();
-  } catch (const sph::Error& e) {
-    std::fflush(stdout);
-    fmt::print(stderr, "{}: error: {}\n", casePath, e.what());
-    return 3;
-  } catch (const fsi::Error& e) {
-    std::fflush(stdout);
-    fmt::print(stderr, "{}: error: {}\n", casePath, e.what());
-    return 3;
-  } catch (const std::exception& e) {
-    std::fflush(stdout);
-    fmt::print(stderr, "{}: internal error: {}\n", casePath, e.what());
-    return 3;
+  } catch (...) {
+    return failed(casePath);
   }
 }

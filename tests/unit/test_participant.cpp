@@ -200,37 +200,18 @@ TEST(Participant, ThreeDimensionalBox) {
   EXPECT_LT(std::hypot(M[0], M[1], M[2]), 1e-4 * buoyancy * 0.06);
 }
 
+void drive(fsi::Participant& p, int from, int to, double& y, double& vy,
+           std::vector<double>& forces, double dt, int* maxIterations = nullptr);
+
 /// The examples' spring plate for `windows` windows; its heave.
 double springPlate(fsi::InterfaceOptions o, int windows, int* maxIterations) {
   fsi::Participant p(kCase, o);
   p.setInterfaceMesh(kCorners, kSegments);
   p.initialize();
-  std::vector<double> f(8), u(8, 0.0), v(8, 0.0);
-  // A light plate (0.3 kg/m, a tenth of the examples'; added mass ~8
-  // kg/m) on a stiff spring: explicit staggering is still stable at the
-  // fluid's dt, and the fixed point needs several sub-iterations.
-  const double m = 0.3, k = 2000.0, g = 9.81;
-  double y = 0.0, vy = 0.0, ySaved = 0.0, vSaved = 0.0;
+  double y = 0.0, vy = 0.0;
+  std::vector<double> forces;
   *maxIterations = 0;
-  const double dt = p.fluidTimeStepSize();
-  for (int n = 0; n < windows;) {
-    if (p.requiresWritingCheckpoint()) ySaved = y, vSaved = vy;
-    p.readForces(f);
-    const double fy = f[1] + f[3] + f[5] + f[7];
-    const double w = std::sqrt(k / m), yeq = (fy - m * g) / k, d = y - yeq;
-    y = yeq + d * std::cos(w * dt) + (vy / w) * std::sin(w * dt);
-    vy = vy * std::cos(w * dt) - d * w * std::sin(w * dt);
-    for (int i = 1; i < 8; i += 2) u[i] = y, v[i] = vy;
-    p.writeDisplacements(u);
-    p.writeVelocities(v);
-    p.advance(dt);
-    if (p.requiresReadingCheckpoint()) {
-      y = ySaved, vy = vSaved;
-      continue;
-    }
-    *maxIterations = std::max(*maxIterations, p.iterations());
-    ++n;
-  }
+  drive(p, 0, windows, y, vy, forces, p.fluidTimeStepSize(), maxIterations);
   return y;
 }
 
@@ -261,15 +242,17 @@ TEST(Participant, ImplicitWindowsConverge) {
   EXPECT_NEAR(yIqn, yAitken, 1e-5 * std::abs(yAitken));
 }
 
-/// The spring plate driven for windows [from, to) of the loop above (a
-/// plate state (y, vy) carried in and out), the forces of each window
-/// appended to `forces`.
+/// The spring plate driven for windows [from, to) of length dt, its state
+/// (y, vy) carried in and out; the forces of each window appended to
+/// `forces`, the most sub-iterations of a window in *maxIterations. A
+/// light plate (0.3 kg/m, a tenth of the examples'; added mass ~8 kg/m) on
+/// a stiff spring: explicit staggering is still stable at the fluid's dt,
+/// and the fixed point needs several sub-iterations.
 void drive(fsi::Participant& p, int from, int to, double& y, double& vy,
-           std::vector<double>& forces) {
+           std::vector<double>& forces, double dt, int* maxIterations) {
   std::vector<double> f(8), u(8, 0.0), v(8, 0.0);
   const double m = 0.3, k = 2000.0, g = 9.81;
   double ySaved = y, vSaved = vy;
-  const double dt = 2e-4;
   for (int n = from; n < to;) {
     if (p.requiresWritingCheckpoint()) ySaved = y, vSaved = vy;
     p.readForces(f);
@@ -286,6 +269,7 @@ void drive(fsi::Participant& p, int from, int to, double& y, double& vy,
       continue;
     }
     forces.insert(forces.end(), f.begin(), f.end());
+    if (maxIterations) *maxIterations = std::max(*maxIterations, p.iterations());
     ++n;
   }
 }
@@ -308,10 +292,10 @@ TEST(Participant, CheckpointRestartRepeatsTheWindowsBitForBit) {
       fsi::Participant p(kCase, o);
       p.setInterfaceMesh(kCorners, kSegments);
       p.initialize();
-      drive(p, 0, 15, y, vy, first);
+      drive(p, 0, 15, y, vy, first, 2e-4);
       p.writeCheckpoint(ck);
       y15 = y, v15 = vy;
-      drive(p, 15, 30, y, vy, whole);
+      drive(p, 15, 30, y, vy, whole, 2e-4);
     }
     const double yEnd = y;
     fsi::Participant q(kCase, o);
@@ -319,7 +303,7 @@ TEST(Participant, CheckpointRestartRepeatsTheWindowsBitForBit) {
     q.initialize();
     q.readCheckpoint(ck);
     y = y15, vy = v15;
-    drive(q, 15, 30, y, vy, resumed);
+    drive(q, 15, 30, y, vy, resumed, 2e-4);
     ASSERT_EQ(whole.size(), resumed.size());
     for (std::size_t i = 0; i < whole.size(); ++i) ASSERT_EQ(whole[i], resumed[i]) << i;
     EXPECT_EQ(y, yEnd);
