@@ -384,3 +384,35 @@ TEST(Restart, BadCheckpointsAreRefusedWithTheReason) {
   EXPECT_EQ(runSphfsi({"restart", run.string(), "--case", other.string()}, log), 2);
   EXPECT_NE(slurp(log).find("its structures are not this case's"), std::string::npos) << slurp(log);
 }
+
+// The same on a real full disk where the machine allows it (root, tmpfs):
+// a 560 kB tmpfs fills during the run (its outputs and checkpoints need
+// about 800 kB); the run stops with exit code 8 naming the file; after the
+// tmpfs is grown ("space is back") the restart ends like the uninterrupted
+// run.
+TEST(Restart, RealFullDiskOnATmpfs) {
+  const fs::path c = makeCase("floating_box2d", "box_tmpfs", kBox);
+  const fs::path ref = outDir("tmpfs_ref");
+  ASSERT_EQ(runSphfsi({"run", c.string(), "-o", ref.string()}, ref.string() + ".log"), 0);
+  const fs::path mnt = outDir("tmpfs_mount");
+  fs::create_directories(mnt);
+  const std::string mount = "mount -t tmpfs -o size=560k tmpfs " + mnt.string() + " 2>/dev/null";
+  if (getuid() != 0 || std::system(mount.c_str()) != 0)
+    GTEST_SKIP() << "no tmpfs can be mounted here (needs root); the injected full disk is tested";
+  struct Unmount {
+    fs::path m;
+    ~Unmount() { (void)std::system(("umount " + m.string()).c_str()); }
+  } unmount{mnt};
+  const fs::path out = mnt / "run";
+  const fs::path log = fs::path(::testing::TempDir()) / "sphfsi_restart_tmpfs.log";
+  EXPECT_EQ(runSphfsi({"run", c.string(), "-o", out.string(), "--checkpoint-every", "100"}, log), 8)
+      << slurp(log);
+  EXPECT_NE(slurp(log).find("cannot write"), std::string::npos) << slurp(log);
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  ASSERT_FALSE(checkpoints(out).empty()) << slurp(log);
+  ASSERT_EQ(std::system(("mount -o remount,size=8m " + mnt.string()).c_str()), 0);
+  const fs::path rlog = fs::path(::testing::TempDir()) / "sphfsi_restart_tmpfs_r.log";
+  ASSERT_EQ(runSphfsi({"restart", out.string()}, rlog), 0) << slurp(rlog);
+  expectSameOutputs(ref, out);
+}
