@@ -10,6 +10,7 @@
 #include <fsi/StructuralMesh.hpp>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include "../../libfsi/src/external/SurfaceMesh.hpp"
 
@@ -99,6 +100,29 @@ TEST(StructuralMesh, ReadsGmshBothFormats) {
   // Chords of the arcs (lc = 0.012): the area is short by under 0.2 %.
   EXPECT_NEAR(enclosed(r2), annulus, 2e-3 * annulus);
   EXPECT_NEAR(enclosed(r4), enclosed(r2), 1e-15);
+}
+
+// The stream reader is the file reader's: the same mesh, and the messages
+// naming the path it is given.
+TEST(StructuralMesh, ReadsFromAStream) {
+  std::ifstream file(kData + "plate2d.inp");
+  const fsi::StructuralMesh s = fsi::readStructuralMesh(file, "plate2d.inp", 2);
+  const fsi::StructuralMesh m = fsi::readStructuralMesh(kData + "plate2d.inp", 2);
+  EXPECT_EQ(s.path, "plate2d.inp");
+  EXPECT_EQ(s.ids, m.ids);
+  EXPECT_EQ(s.connectivity, m.connectivity);
+  EXPECT_EQ(s.surface, m.surface);
+  std::istringstream bad("*NODE\n1, 0, x\n");
+  try {
+    fsi::readStructuralMesh(bad, "mem.inp", 2);
+    ADD_FAILURE() << "no error";
+  } catch (const fsi::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("mem.inp:2: error: a node line must be numbers"),
+              std::string::npos)
+        << e.what();
+  }
+  std::istringstream any("");
+  EXPECT_THROW(fsi::readStructuralMesh(any, "mesh.vtu", 2), fsi::Error);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <fsi/SolidMesh.hpp>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,9 @@ struct StructuralMesh {
 /// CPS6, CPE6, CPS4, CPE4[R]); Tet4/10, Hex8 in 3D (C3D4, C3D10,
 /// C3D8[R|I]). Throws fsi::Error naming the file and line.
 StructuralMesh readStructuralMesh(const std::string& path, int dim);
+/// Same, from a stream (the fuzz target's); `path` names the file in the
+/// messages and in StructuralMesh::path, and its extension gives the format.
+StructuralMesh readStructuralMesh(std::istream& in, const std::string& path, int dim);
 
 /// The mesh as the elastic solver's (no boundary groups).
 SolidMesh solidMesh(const StructuralMesh& m);

@@ -91,10 +91,8 @@ struct Builder {
   }
 };
 
-StructuralMesh readInp(const std::string& path, int dim) {
-  std::ifstream in(path);
+StructuralMesh readInp(std::istream& in, const std::string& path, int dim) {
   const Fail fail{path};
-  if (!in) throw Error(path + ": error: cannot open the mesh file");
   Builder b;
   b.m.dim = dim;
   enum class Block { None, Node, Element, Skip } block = Block::None;
@@ -165,10 +163,8 @@ StructuralMesh readInp(const std::string& path, int dim) {
   return b.m;
 }
 
-StructuralMesh readMsh(const std::string& path, int dim) {
-  std::ifstream in(path);
+StructuralMesh readMsh(std::istream& in, const std::string& path, int dim) {
   const Fail fail{path};
-  if (!in) throw Error(path + ": error: cannot open the mesh file");
   Builder b;
   b.m.dim = dim;
   std::string line;
@@ -298,17 +294,25 @@ std::vector<std::vector<int>> faces(ElementType t) {
   }
 }
 
+/// Whether the file is an .inp (else a .msh), by its extension.
+bool isInp(const std::string& path) {
+  const std::string ext = upper(path.size() > 4 ? path.substr(path.size() - 4) : "");
+  if (ext != ".INP" && ext != ".MSH")
+    throw Error(path + ": error: a structural mesh is a CalculiX/Abaqus .inp or a Gmsh .msh file");
+  return ext == ".INP";
+}
+
 }  // namespace
 
 StructuralMesh readStructuralMesh(const std::string& path, int dim) {
-  const std::string ext = upper(path.size() > 4 ? path.substr(path.size() - 4) : "");
-  StructuralMesh m;
-  if (ext == ".INP")
-    m = readInp(path, dim);
-  else if (ext == ".MSH")
-    m = readMsh(path, dim);
-  else
-    throw Error(path + ": error: a structural mesh is a CalculiX/Abaqus .inp or a Gmsh .msh file");
+  isInp(path);  // a wrong extension is reported before the file is opened
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": error: cannot open the mesh file");
+  return readStructuralMesh(in, path, dim);
+}
+
+StructuralMesh readStructuralMesh(std::istream& in, const std::string& path, int dim) {
+  StructuralMesh m = isInp(path) ? readInp(in, path, dim) : readMsh(in, path, dim);
   m.path = path;
   // Boundary faces: those no other element shares.
   std::map<std::vector<std::size_t>, std::pair<int, std::vector<std::size_t>>> count;
