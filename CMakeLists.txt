@@ -12,6 +12,24 @@ option(SPHFSI_NATIVE "Compile for the host CPU (-march=native)" OFF)
 option(SPHFSI_WERROR "Treat warnings as errors" OFF)
 option(SPHFSI_TESTS "Build the test suite" ON)
 option(SPHFSI_SHARED "Build the installed shared libraries (sphfsi::sph, sphfsi::fsi)" ON)
+option(SPHFSI_SANITIZE "Build every target with AddressSanitizer and UBSan (docs/testing.md)" OFF)
+
+# The sanitizer build (build-asan/ in scripts/test.sh): every target of the
+# project, compiled and linked with ASan (leak detection included) and UBSan,
+# which aborts on its first report. -O2 replaces the build type's -O3 (the
+# fluid library keeps its own -O3: the pair loops dominate the test time).
+if(SPHFSI_SANITIZE)
+  set(SPHFSI_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_compile_options(${SPHFSI_SANITIZER_FLAGS} -g -O2)
+  add_link_options(${SPHFSI_SANITIZER_FLAGS})
+  # The instrumentation makes g++'s -Wmaybe-uninitialized fire on
+  # std::function and std::optional internals (GCC's manual: sanitizers
+  # raise its false positives); the other builds keep the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
 
 include(GNUInstallDirs)
 # Installed libraries and the command find PETSc, VTK and the rest where

@@ -12,8 +12,15 @@ target_link_libraries(sph_integration_tests PRIVATE
 target_compile_definitions(sph_integration_tests PRIVATE
   SPHFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPHFSI_EXE="$<TARGET_FILE:sphfsi>")
 add_dependencies(sph_integration_tests sphfsi)
-gtest_discover_tests(sph_integration_tests PROPERTIES LABELS integration TIMEOUT 900
-  DISCOVERY_TIMEOUT 60)
+# The simulations run 10-15 times slower under the sanitizers (SPHFSI_SANITIZE):
+# DamBreak3D takes more than 900 s there.
+if(SPHFSI_SANITIZE)
+  set(integration_timeout 3600)
+else()
+  set(integration_timeout 900)
+endif()
+gtest_discover_tests(sph_integration_tests PROPERTIES LABELS integration
+  TIMEOUT ${integration_timeout} DISCOVERY_TIMEOUT 60)
 
 # Bad input on the command line: message naming file, line and key; exit 2;
 # nothing written. The expected messages are listed in bad_cases/README.md.
