@@ -13,6 +13,7 @@ option(SPHFSI_WERROR "Treat warnings as errors" OFF)
 option(SPHFSI_TESTS "Build the test suite" ON)
 option(SPHFSI_SHARED "Build the installed shared libraries (sphfsi::sph, sphfsi::fsi)" ON)
 option(SPHFSI_SANITIZE "Build every target with AddressSanitizer and UBSan (docs/testing.md)" OFF)
+option(SPHFSI_FUZZ "Build the libFuzzer targets in fuzz/ only (clang; docs/testing.md)" OFF)
 
 # The sanitizer build (build-asan/ in scripts/test.sh): every target of the
 # project, compiled and linked with ASan (leak detection included) and UBSan,
@@ -30,6 +31,22 @@ if(SPHFSI_SANITIZE)
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
 endif()
+# The fuzz build (build-fuzz/, scripts/fuzz.sh): clang's libFuzzer, whose
+# coverage instrumentation goes into every target along with the sanitizers;
+# only the fuzz targets and the libraries they link are built.
+if(SPHFSI_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SPHFSI_FUZZ needs clang (CXX=clang++ CC=clang): libFuzzer is clang's")
+  endif()
+  if(SPHFSI_SANITIZE OR SPHFSI_TESTS OR SPHFSI_SHARED)
+    message(FATAL_ERROR "SPHFSI_FUZZ builds the fuzz targets only: configure it with "
+      "-DSPHFSI_TESTS=OFF -DSPHFSI_SHARED=OFF (and without SPHFSI_SANITIZE)")
+  endif()
+  set(SPHFSI_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=fuzzer-no-link ${SPHFSI_SANITIZER_FLAGS} -g -O1)
+  add_link_options(${SPHFSI_SANITIZER_FLAGS})
+endif()
 
 include(GNUInstallDirs)
 # Installed libraries and the command find PETSc, VTK and the rest where
@@ -44,6 +61,14 @@ function(sphfsi_export_only target map)
 endfunction()
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+if(SPHFSI_FUZZ)
+  # clang 14 rejects libsph's OpenMP regions inside generic lambdas ("reference
+  # to local variable declared in enclosing function"), and the fuzz targets
+  # run no simulation: they compile without OpenMP and link its runtime for
+  # the omp_* calls.
+  set_property(TARGET OpenMP::OpenMP_CXX PROPERTY INTERFACE_COMPILE_OPTIONS "")
+  add_compile_options(-Wno-source-uses-openmp)
+endif()
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -77,4 +102,7 @@ endif()
 if(SPHFSI_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SPHFSI_FUZZ)
+  add_subdirectory(fuzz)
 endif()
