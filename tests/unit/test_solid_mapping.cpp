@@ -5,10 +5,15 @@
 // DMPlex).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fsi/ElasticStructure.hpp>
 #include <fsi/Error.hpp>
+#include <fstream>
 #include <random>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -238,6 +243,50 @@ TEST(SolidMapping, GmshGroupsAreReadByName) {
   } catch (const fsi::Error& e) {
     EXPECT_NE(std::string(e.what()).find("ring2d.geo"), std::string::npos) << e.what();
   }
+}
+
+// Malformed Gmsh files the mesh fuzz target found (fuzz/corpus/mesh/):
+// readGmshMesh answers with an fsi::Error naming the file and line where
+// PETSc's reader crashed (SEGV: the beam with a tetrahedron of one node and
+// lines cut out after it), and returns where it spun for minutes (the ring
+// with a $PhysicalNames count of 2e9 that the file does not hold, after
+// the sections PETSc reads).
+TEST(SolidMapping, MalformedGmshFilesAreErrors) {
+  const std::string corpus = SPHFSI_SOURCE_DIR "/fuzz/corpus/mesh/";
+  try {
+    fsi::readGmshMesh(corpus + "petsc_crash_cut_tet.msh", 3, 1);
+    FAIL();
+  } catch (const fsi::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("petsc_crash_cut_tet.msh:703: error: an element of "
+                                         "Gmsh type 4 has 1 nodes; the type has 4"),
+              std::string::npos)
+        << e.what();
+  }
+  // An element naming a node the file lacks.
+  std::ifstream in(SPHFSI_SOURCE_DIR "/tests/data/beam3d.msh");
+  std::vector<std::string> beam;
+  for (std::string l; std::getline(in, l);) beam.push_back(l);
+  ASSERT_EQ(beam[702], "496 4 2 4 1 156 58 135 133");
+  beam[702] = "496 4 2 4 1 156 58 135 9999";
+  const std::string p = std::filesystem::temp_directory_path().string() + "/unknown_node.msh";
+  {
+    std::ofstream out(p);
+    for (const std::string& l : beam) out << l << "\n";
+  }
+  try {
+    fsi::readGmshMesh(p, 3, 1);
+    FAIL();
+  } catch (const fsi::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown_node.msh:703: error: an element names node "
+                                         "9999, which no node block defines"),
+              std::string::npos)
+        << e.what();
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const fsi::SolidMesh m = fsi::readGmshMesh(corpus + "physical_names_count.msh", 2, 1);
+  const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+  EXPECT_LT(took.count(), 20.0);  // milliseconds; it was minutes
+  EXPECT_EQ(m.groupList(), "1, 2, 3");
 }
 
 }  // namespace

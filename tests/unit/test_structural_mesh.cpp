@@ -11,6 +11,8 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "../../libfsi/src/external/SurfaceMesh.hpp"
 
@@ -123,6 +125,67 @@ TEST(StructuralMesh, ReadsFromAStream) {
   }
   std::istringstream any("");
   EXPECT_THROW(fsi::readStructuralMesh(any, "mesh.vtu", 2), fsi::Error);
+}
+
+// An element naming an unknown node is reported on its own line, also when
+// it is not the block's first element (the line was that of an earlier
+// element's).
+TEST(StructuralMesh, AnUnknownNodeIsReportedOnItsElementsLine) {
+  const std::string p = write("unknown3.inp",
+                              "*NODE\n1, 0, 0\n2, 1, 0\n3, 0, 1\n4, 1, 1\n"
+                              "*ELEMENT, TYPE=CPS3\n1, 1, 2, 3\n2, 2, 4, 3\n3, 1, 4, 9\n");
+  EXPECT_NE(error(p, 2).find("unknown3.inp:9: error: an element names node 9"), std::string::npos)
+      << error(p, 2);
+}
+
+// An element whose nodes a keyword line or the end of the file cuts off is
+// an error on the element's line (its entries ran on into the next
+// element block).
+TEST(StructuralMesh, AnElementCutOffIsAnError) {
+  const std::string p = write("cut.inp",
+                              "*NODE\n1, 0, 0\n2, 1, 0\n3, 0, 1\n4, 1, 1\n"
+                              "*ELEMENT, TYPE=CPS3\n1, 1, 2\n*ELEMENT, TYPE=CPS3\n2, 2, 4, 3\n");
+  EXPECT_NE(error(p, 2).find("cut.inp:7: error: an element line has 2 nodes; its type has 3"),
+            std::string::npos)
+      << error(p, 2);
+  const std::string end =
+      write("end.inp", "*NODE\n1, 0, 0\n2, 1, 0\n3, 0, 1\n*ELEMENT, TYPE=CPS3\n1, 1, 2,\n");
+  EXPECT_NE(error(end, 2).find("end.inp:6: error: an element line has 2 nodes"), std::string::npos)
+      << error(end, 2);
+}
+
+// Counts and numbers in a .msh that are not numbers, or absurd: fsi::Error
+// naming the line, not a std::invalid_argument or a std::length_error (or
+// an allocation of the count) escaping the reader. Inputs the fuzz target
+// found (fuzz/corpus/mesh/).
+TEST(StructuralMesh, BadGmshCountsAreErrors) {
+  const std::string head = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  const std::string legacy = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {head + "$Nodes\n1 2 1 2\n2 1 0 -1\n", "bad.msh:6: error: node count -1 is negative"},
+      {head + "$Nodes\n1 2 1 2\n2 1 0 18446744073709551615\n",
+       "bad.msh:6: error: expected whole numbers, got \"18446744073709551615\""},
+      {head + "$Nodes\n1 1 1 1\n2 1 0 1\nx\n0 0 0\n", "bad.msh:7: error: expected whole numbers"},
+      {legacy + "$Nodes\nmany\n", "bad.msh:5: error: expected whole numbers, got \"many\""},
+      {legacy + "$Elements\n99999999999999999999\n", "bad.msh:5: error: expected whole numbers"},
+      // An element line with 2^31 - 1 tags (it looped over them) and a
+      // node line without coordinates (they were left 0).
+      {legacy + "$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n1 2 2147483647 0 1 1 1\n",
+       "bad.msh:10: error: an element line shorter than its tags"},
+      {legacy + "$Nodes\n1\n1 0 0\n",
+       "bad.msh:6: error: a node line without its three coordinates"},
+  };
+  for (const auto& [text, expect] : cases) {
+    std::istringstream in(text);
+    try {
+      fsi::readStructuralMesh(in, "bad.msh", 2);
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const fsi::Error& e) {
+      EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not an fsi::Error: " << e.what() << " for " << text;
+    }
+  }
 }
 
 }  // namespace

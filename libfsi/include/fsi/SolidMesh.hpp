@@ -75,7 +75,9 @@ bool pointInMesh(const SolidMesh& m, const Vec3& x);
 /// tetrahedra (3D), raised to order 2 by midside nodes when order == 2.
 /// The physical groups of dimension dim-1 become groups under their names
 /// (or "<tag>" when unnamed). Throws fsi::Error naming the file when it
-/// cannot be read or holds no elements of the dimension.
+/// cannot be read or holds no elements of the dimension, and naming the
+/// file and line when its nodes or elements are malformed (checked before
+/// PETSc reads it: PETSc 3.18 crashes on some).
 SolidMesh readGmshMesh(const std::string& path, int dim, int order);
 
 }  // namespace fsi

@@ -1,11 +1,15 @@
 #include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <cstdint>
 #include <fsi/Error.hpp>
 #include <fsi/StructuralMesh.hpp>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <unordered_map>
+
+#include "GmshCheck.hpp"
 
 namespace fsi {
 
@@ -62,7 +66,7 @@ struct Builder {
   StructuralMesh m;
   std::unordered_map<std::int64_t, std::size_t> index;
   std::vector<std::int64_t> elementIds;  ///< node ids, elementNodes(type) each
-  std::vector<std::size_t> elementLine;
+  std::vector<std::size_t> elementLine;  ///< the line of each of elementIds
   bool typed = false;
 
   void node(std::int64_t id, const Vec3& x, std::size_t line, const Fail& fail) {
@@ -80,14 +84,15 @@ struct Builder {
   }
   void finish(const Fail& fail) {
     if (!typed || elementIds.empty()) fail(0, "no elements of dimension " + std::to_string(m.dim));
-    const std::size_t per = static_cast<std::size_t>(elementNodes(m.type));
-    for (std::size_t i = 0; i < elementIds.size(); ++i) {
-      const auto it = index.find(elementIds[i]);
-      if (it == index.end())
-        fail(elementLine[i / per], "an element names node " + std::to_string(elementIds[i]) +
-                                       ", which no node block defines");
-      m.connectivity.push_back(it->second);
-    }
+    for (std::size_t i = 0; i < elementIds.size(); ++i)
+      m.connectivity.push_back(nodeIndex(i, fail));
+  }
+  std::size_t nodeIndex(std::size_t i, const Fail& fail) const {
+    const auto it = index.find(elementIds[i]);
+    if (it == index.end())
+      fail(elementLine[i], "an element names node " + std::to_string(elementIds[i]) +
+                               ", which no node block defines");
+    return it->second;
   }
 };
 
@@ -100,11 +105,16 @@ StructuralMesh readInp(std::istream& in, const std::string& path, int dim) {
   std::size_t lineNo = 0;
   std::vector<std::string> pending;  // an element's entries over continuation lines
   std::size_t per = 0, pendingLine = 0;
+  auto unfinished = [&]() {
+    fail(pendingLine, "an element line has " + std::to_string(pending.size() - 1) +
+                          " nodes; its type has " + std::to_string(per));
+  };
   while (std::getline(in, raw)) {
     ++lineNo;
     const std::string line = trim(raw);
     if (line.empty() || line.rfind("**", 0) == 0) continue;
     if (line[0] == '*') {
+      if (!pending.empty()) unfinished();
       const std::vector<std::string> f = fields(upper(line));
       if (f[0] == "*NODE") {
         block = Block::Node;
@@ -159,12 +169,26 @@ StructuralMesh readInp(std::istream& in, const std::string& path, int dim) {
       pending.clear();
     }
   }
+  if (!pending.empty()) unfinished();
   b.finish(fail);
   return b.m;
 }
 
+/// The nodes of an element of Gmsh type `type` (0: a type this table lacks).
+std::size_t gmshNodes(std::int64_t type) {
+  static const std::map<std::int64_t, std::size_t> nodes{
+      {1, 2},  {2, 3},  {3, 4},   {4, 4},   {5, 8},   {6, 6},   {7, 5},
+      {8, 3},  {9, 6},  {10, 9},  {11, 10}, {12, 27}, {13, 18}, {14, 14},
+      {15, 1}, {16, 8}, {17, 20}, {18, 15}, {19, 13}};
+  const auto it = nodes.find(type);
+  return it == nodes.end() ? 0 : it->second;
+}
+
+/// Reads the elements of dimension `dim` of a Gmsh file; with dim = 0, only
+/// checks the file (checkGmsh): the elements of every dimension.
 StructuralMesh readMsh(std::istream& in, const std::string& path, int dim) {
   const Fail fail{path};
+  const bool check = dim == 0;
   Builder b;
   b.m.dim = dim;
   std::string line;
@@ -174,11 +198,52 @@ StructuralMesh readMsh(std::istream& in, const std::string& path, int dim) {
     ++lineNo;
     return trim(line);
   };
+  // The whole numbers of a line (a count, tags, an element's nodes).
+  auto integers = [&](const std::string& s) {
+    std::istringstream ss(s);
+    std::vector<std::int64_t> out;
+    for (std::string t; ss >> t;) {
+      std::int64_t v = 0;
+      const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+      if (ec != std::errc() || end != t.data() + t.size())
+        fail(lineNo, "expected whole numbers, got \"" + t + "\"");
+      out.push_back(v);
+    }
+    return out;
+  };
+  // The `k`th number of a line, at least `lo`.
+  auto field = [&](const std::vector<std::int64_t>& v, std::size_t k, std::int64_t lo,
+                   const char* what) {
+    if (v.size() <= k) fail(lineNo, std::string("a line without its ") + what);
+    if (v[k] < lo) fail(lineNo, std::string(what) + " " + std::to_string(v[k]) + " is negative");
+    return v[k];
+  };
+  auto count = [&](const std::vector<std::int64_t>& v, std::size_t k, const char* what) {
+    return static_cast<std::size_t>(field(v, k, 0, what));
+  };
+  // The three coordinates next on a node line (z = 0 in 2D).
+  auto coordinates = [&](std::istringstream& c) {
+    Vec3 x{};
+    if (!(c >> x[0] >> x[1] >> x[2])) fail(lineNo, "a node line without its three coordinates");
+    if (dim == 2) x[2] = 0.0;
+    return x;
+  };
   // Gmsh element types: Tri3 2, Tri6 9, Quad4 3, Tet4 4, Tet10 11, Hex8 5.
-  static const std::map<int, std::pair<int, ElementType>> gmsh{
+  static const std::map<std::int64_t, std::pair<int, ElementType>> gmsh{
       {2, {2, ElementType::Tri3}}, {9, {2, ElementType::Tri6}},   {3, {2, ElementType::Quad4}},
       {4, {3, ElementType::Tet4}}, {11, {3, ElementType::Tet10}}, {5, {3, ElementType::Hex8}}};
   bool format = false, legacy = false;
+  // An element of any type and dimension, checked (dim = 0).
+  auto checked = [&](std::int64_t type, const std::vector<std::int64_t>& ns) {
+    const std::size_t k = gmshNodes(type);
+    if (k != 0 && ns.size() != k)
+      fail(lineNo, "an element of Gmsh type " + std::to_string(type) + " has " +
+                       std::to_string(ns.size()) + " nodes; the type has " + std::to_string(k));
+    for (std::int64_t x : ns) {
+      b.elementIds.push_back(x);
+      b.elementLine.push_back(lineNo);
+    }
+  };
   auto element = [&](std::vector<std::int64_t>& ns) {
     if (ns.size() != static_cast<std::size_t>(elementNodes(b.m.type)))
       fail(lineNo, "an element has " + std::to_string(ns.size()) + " nodes");
@@ -196,80 +261,83 @@ StructuralMesh readMsh(std::istream& in, const std::string& path, int dim) {
       double version = 0;
       int binary = 0;
       f >> version >> binary;
+      // The check leaves other formats (binary, 4.0) to PETSc's reader.
+      if (check && (binary != 0 || !(version >= 2.0 && (version < 3.0 || version == 4.1))))
+        return {};
       if (version < 2.0 || version >= 5.0 || binary != 0)
         fail(lineNo, "Gmsh formats 2.2 and 4.1 ASCII are read; this file is " +
                          std::to_string(version) + (binary ? " binary" : ""));
       format = true;
       legacy = version < 3.0;
     } else if (legacy && s == "$Nodes") {
-      const std::size_t n = std::stoul(next());
+      // Counts are read as numbers and only ever bound a loop reading lines,
+      // so that a bad count is an error at the end of the file, not an
+      // allocation.
+      const std::size_t n = count(integers(next()), 0, "node count");
       for (std::size_t j = 0; j < n; ++j) {
         std::istringstream c(next());
         std::int64_t tag = 0;
-        Vec3 x{};
-        c >> tag >> x[0] >> x[1] >> x[2];
-        if (dim == 2) x[2] = 0.0;
-        b.node(tag, x, lineNo, fail);
+        if (!(c >> tag)) fail(lineNo, "a node line without its number");
+        b.node(tag, coordinates(c), lineNo, fail);
       }
     } else if (legacy && s == "$Elements") {
-      const std::size_t n = std::stoul(next());
+      const std::size_t n = count(integers(next()), 0, "element count");
       for (std::size_t j = 0; j < n; ++j) {
-        std::istringstream e(next());
-        std::int64_t id = 0, v = 0;
-        int type = 0, ntags = 0;
-        e >> id >> type >> ntags;
-        for (int k = 0; k < ntags; ++k) e >> v;
+        const std::vector<std::int64_t> e = integers(next());
+        const std::int64_t type = field(e, 1, 0, "element type");
+        const std::size_t ntags = count(e, 2, "tag count");
         const auto it = gmsh.find(type);
-        if (it == gmsh.end() || it->second.first != dim) continue;  // lower-dimensional
-        b.setType(it->second.second, lineNo, fail);
-        std::vector<std::int64_t> ns;
-        while (e >> v) ns.push_back(v);
-        element(ns);
+        const bool take = it != gmsh.end() && it->second.first == dim;  // else lower-dimensional
+        if (!take && !check) continue;
+        if (take) b.setType(it->second.second, lineNo, fail);
+        if (ntags > e.size() - 3) fail(lineNo, "an element line shorter than its tags");
+        std::vector<std::int64_t> ns(e.begin() + 3 + static_cast<std::ptrdiff_t>(ntags), e.end());
+        if (check)
+          checked(type, ns);
+        else
+          element(ns);
       }
     } else if (s == "$Nodes") {
-      std::istringstream h(next());
-      std::size_t blocks = 0;
-      h >> blocks;
+      const std::size_t blocks = count(integers(next()), 0, "block count");
       for (std::size_t k = 0; k < blocks; ++k) {
-        std::istringstream bh(next());
-        int edim = 0, tag = 0, param = 0;
-        std::size_t n = 0;
-        bh >> edim >> tag >> param >> n;
-        std::vector<std::int64_t> tags(n);
-        for (auto& t : tags) t = std::stoll(next());
+        const std::size_t n = count(integers(next()), 3, "node count");
+        std::vector<std::int64_t> tags;
+        for (std::size_t j = 0; j < n; ++j)
+          tags.push_back(field(integers(next()), 0, INT64_MIN, "node tag"));
         for (std::size_t j = 0; j < n; ++j) {
           std::istringstream c(next());
-          Vec3 x{};
-          c >> x[0] >> x[1] >> x[2];
-          if (dim == 2) x[2] = 0.0;
-          b.node(tags[j], x, lineNo, fail);
+          b.node(tags[j], coordinates(c), lineNo, fail);
         }
       }
     } else if (s == "$Elements") {
-      std::istringstream h(next());
-      std::size_t blocks = 0;
-      h >> blocks;
+      const std::size_t blocks = count(integers(next()), 0, "block count");
       for (std::size_t k = 0; k < blocks; ++k) {
-        std::istringstream bh(next());
-        int edim = 0, tag = 0, type = 0;
-        std::size_t n = 0;
-        bh >> edim >> tag >> type >> n;
+        const std::vector<std::int64_t> bh = integers(next());
+        const std::int64_t edim = field(bh, 0, 0, "entity dimension");
+        const std::int64_t type = field(bh, 2, 0, "element type");
+        const std::size_t n = count(bh, 3, "element count");
         const auto it = gmsh.find(type);
         const bool take = edim == dim;
         if (take && (it == gmsh.end() || it->second.first != dim))
           fail(lineNo, "Gmsh element type " + std::to_string(type) + " is not supported");
         if (take) b.setType(it->second.second, lineNo, fail);
         for (std::size_t j = 0; j < n; ++j) {
-          std::istringstream e(next());
-          if (!take) continue;
-          std::int64_t id = 0, v = 0;
-          e >> id;
-          std::vector<std::int64_t> ns;
-          while (e >> v) ns.push_back(v);
-          element(ns);
+          const std::string e = next();
+          if (!take && !check) continue;
+          std::vector<std::int64_t> ns = integers(e);
+          if (ns.empty()) fail(lineNo, "an element line without its number");
+          ns.erase(ns.begin());  // the element's number
+          if (check)
+            checked(type, ns);
+          else
+            element(ns);
         }
       }
     }
+  }
+  if (check) {  // the nodes the elements name (a file that is no Gmsh file: PETSc says so)
+    for (std::size_t i = 0; format && i < b.elementIds.size(); ++i) b.nodeIndex(i, fail);
+    return {};
   }
   if (!format) fail(lineNo, "no $MeshFormat section: not a Gmsh .msh file");
   b.finish(fail);
@@ -339,6 +407,8 @@ StructuralMesh readStructuralMesh(std::istream& in, const std::string& path, int
   }
   return m;
 }
+
+void detail::checkGmsh(std::istream& in, const std::string& path) { readMsh(in, path, 0); }
 
 SolidMesh solidMesh(const StructuralMesh& m) {
   SolidMesh s;

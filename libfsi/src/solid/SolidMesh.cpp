@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "../loads/GmshCheck.hpp"
 #include "../petsc/Petsc.hpp"
 
 namespace fsi {
@@ -175,7 +176,9 @@ std::map<std::pair<int, int>, std::string> physicalNames(const std::string& path
     if (line.rfind("$PhysicalNames", 0) != 0) continue;
     int n = 0;
     if (!(in >> n)) break;
-    for (int i = 0; i < n; ++i) {
+    // Up to the count or the end of what can be read: a count the file does
+    // not hold must not spin on a failed stream.
+    for (int i = 0; i < n && in; ++i) {
       int d = 0, tag = 0;
       std::string name;
       in >> d >> tag;
@@ -225,11 +228,16 @@ void raiseToQuadratic(SolidMesh& m) {
 
 SolidMesh readGmshMesh(const std::string& path, int dim, int order) {
   using petsc::check;
-  if (!std::ifstream(path)) throw Error("mesh file '" + path + "' cannot be opened");
+  std::ifstream file(path);
+  if (!file) throw Error("mesh file '" + path + "' cannot be opened");
+  detail::checkGmsh(file, path);  // what would crash PETSc's reader is an error here
+  file.close();
   petsc::ensureInitialized();
   DM dm = nullptr;
-  if (DMPlexCreateGmshFromFile(PETSC_COMM_SELF, path.c_str(), PETSC_TRUE, &dm) != 0 || !dm)
+  if (DMPlexCreateGmshFromFile(PETSC_COMM_SELF, path.c_str(), PETSC_TRUE, &dm) != 0 || !dm) {
+    if (dm) DMDestroy(&dm);  // what the reader built before its error
     throw Error("mesh file '" + path + "' is not a Gmsh mesh PETSc DMPlex can read");
+  }
   struct Destroy {
     DM& dm;
     ~Destroy() { DMDestroy(&dm); }
