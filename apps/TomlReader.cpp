@@ -7,6 +7,7 @@
 #include <cctype>
 #include <climits>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "CaseFile.hpp"
@@ -258,7 +259,15 @@ double TomlReader::requiredNumber(const Table& t, std::string_view key,
 
 std::optional<std::int64_t> TomlReader::integer(const Table& t, std::string_view key) const {
   const sph::Range& r = spec(t, key).range;
-  const auto lo = static_cast<std::int64_t>(r.lo), hi = static_cast<std::int64_t>(r.hi);
+  // The bounds as integers; an infinite one (kNonNegative) is no bound. (Its
+  // conversion was undefined behaviour: on x86-64 it gave INT64_MIN, so that
+  // every [run] checkpoint_steps was refused.)
+  auto bound = [](double x) {
+    if (x >= 0x1p63) return std::numeric_limits<std::int64_t>::max();
+    if (x <= -0x1p63) return std::numeric_limits<std::int64_t>::min();
+    return static_cast<std::int64_t>(x);
+  };
+  const std::int64_t lo = bound(r.lo), hi = bound(r.hi);
   const toml::node* n = t.get(key);
   if (n == nullptr) return std::nullopt;
   const auto* i = n->as_integer();
@@ -266,7 +275,9 @@ std::optional<std::int64_t> TomlReader::integer(const Table& t, std::string_view
   const std::int64_t v = i->get();
   if (v < lo || v > hi) {
     const std::string range =
-        (hi == INT_MAX && v < lo) ? fmt::format(">= {}", lo) : fmt::format("in [{}, {}]", lo, hi);
+        ((hi == INT_MAX || hi == std::numeric_limits<std::int64_t>::max()) && v < lo)
+            ? fmt::format(">= {}", lo)
+            : fmt::format("in [{}, {}]", lo, hi);
     failKey(*n, t.keyOf(key), fmt::format("must be {}, got {}{}", range, v, why(t, key)));
   }
   return v;

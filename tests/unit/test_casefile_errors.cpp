@@ -3,6 +3,7 @@
 // keys that exclude each other).
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -203,6 +204,23 @@ TEST(CaseFile, OutOfRange) {
   EXPECT_CONTAINS(errorOf(pname), "key 'probe[0].name': must be letters, digits and '_' only");
   const std::string empty = replaced(kMinimal2D, "\"base\"", "\"\"");
   EXPECT_CONTAINS(errorOf(empty), "key 'case.name': must be letters");
+}
+
+// Integer keys whose range has no upper bound ([run] checkpoint_steps >= 0,
+// checkpoints_kept >= 1): every value was refused as "must be in [0,
+// -9223372036854775808]" (the infinite bound converted to an integer, which
+// is undefined behaviour; the case fuzz target's UBSan reported it).
+TEST(CaseFile, IntegerKeysWithoutAnUpperBound) {
+  const std::string ok =
+      appended(kMinimal2D, "\n[run]\ncheckpoint_steps = 10\ncheckpoints_kept = 3\n");
+  const sphfsi::app::Case c = sphfsi::app::parseFullCase(ok, kFile);
+  EXPECT_EQ(c.run.checkpoint_steps, 10);
+  EXPECT_EQ(c.run.checkpoints_kept, 3);
+  const std::string big = appended(kMinimal2D, "\n[run]\ncheckpoint_steps = 9223372036854775807\n");
+  EXPECT_EQ(sphfsi::app::parseFullCase(big, kFile).run.checkpoint_steps, INT64_MAX);
+  const std::string kept = appended(kMinimal2D, "\n[run]\ncheckpoints_kept = 0\n");
+  EXPECT_CONTAINS(errorOf(kept), at(kept, "checkpoints_kept") +
+                                     "20: error: key 'run.checkpoints_kept': must be >= 1, got 0");
 }
 
 TEST(CaseFile, MissingRequiredKey) {
