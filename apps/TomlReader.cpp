@@ -283,6 +283,17 @@ std::optional<std::int64_t> TomlReader::integer(const Table& t, std::string_view
   return v;
 }
 
+int TomlReader::integerOr(const Table& t, std::string_view key) const {
+  const std::optional<std::int64_t> v = integer(t, key);  // in the key's range
+  if (v && (*v > INT_MAX || *v < INT_MIN)) {
+    const sph::Range& r = spec(t, key).range;
+    failKey(*t.get(key), t.keyOf(key),
+            fmt::format("must be in [{}, {}], got {}", std::max(r.lo, double(INT_MIN)),
+                        std::min(r.hi, double(INT_MAX)), *v));
+  }
+  return static_cast<int>(v.value_or(std::int64_t(spec(t, key).number())));
+}
+
 std::optional<bool> TomlReader::boolean(const Table& t, std::string_view key) const {
   const toml::node* n = t.get(key);
   if (n == nullptr) return std::nullopt;

@@ -79,9 +79,9 @@ class TomlReader {
   }
   double requiredNumber(const Table& t, std::string_view key, std::string_view meaning) const;
   std::optional<std::int64_t> integer(const Table& t, std::string_view key) const;
-  int integerOr(const Table& t, std::string_view key) const {
-    return static_cast<int>(integer(t, key).value_or(std::int64_t(spec(t, key).number())));
-  }
+  /// The key's integer (or its default) for an `int` field: a value beyond
+  /// int is an error, not a truncation.
+  int integerOr(const Table& t, std::string_view key) const;
   std::optional<bool> boolean(const Table& t, std::string_view key) const;
   bool booleanOr(const Table& t, std::string_view key) const {
     return boolean(t, key).value_or(spec(t, key).dflt == "true");

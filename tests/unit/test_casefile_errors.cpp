@@ -221,6 +221,10 @@ TEST(CaseFile, IntegerKeysWithoutAnUpperBound) {
   const std::string kept = appended(kMinimal2D, "\n[run]\ncheckpoints_kept = 0\n");
   EXPECT_CONTAINS(errorOf(kept), at(kept, "checkpoints_kept") +
                                      "20: error: key 'run.checkpoints_kept': must be >= 1, got 0");
+  // An int field takes no more than an int (2^32 was truncated to 0).
+  const std::string wide = appended(kMinimal2D, "\n[run]\ncheckpoints_kept = 4294967296\n");
+  EXPECT_CONTAINS(errorOf(wide),
+                  "key 'run.checkpoints_kept': must be in [1, 2147483647], got 4294967296");
 }
 
 TEST(CaseFile, MissingRequiredKey) {
