@@ -26,9 +26,13 @@ if(SPHFSI_SANITIZE)
   add_link_options(${SPHFSI_SANITIZER_FLAGS})
   # The instrumentation makes g++'s -Wmaybe-uninitialized fire on
   # std::function and std::optional internals (GCC's manual: sanitizers
-  # raise its false positives); the other builds keep the warning.
+  # raise its false positives); the other builds keep the warning. g++'s
+  # "undefined" leaves out float-cast-overflow (clang's has it): an infinite
+  # double converted to an integer went unseen (2056618).
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    add_compile_options(-Wno-maybe-uninitialized)
+    add_compile_options(-Wno-maybe-uninitialized -fsanitize=float-cast-overflow
+      -fno-sanitize-recover=float-cast-overflow)
+    add_link_options(-fsanitize=float-cast-overflow)
   endif()
 endif()
 # The fuzz build (build-fuzz/, scripts/fuzz.sh): clang's libFuzzer, whose

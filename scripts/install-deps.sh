@@ -4,7 +4,10 @@
 set -euo pipefail
 packages=(g++ gfortran make cmake pkg-config clang-format git libgtest-dev libvtk9-dev libtomlplusplus-dev libcli11-dev libfmt-dev
           libpetsc-real-dev libhdf5-openmpi-dev libeigen3-dev calculix-ccx
-          python3-matplotlib python3-numpy)
+          python3-matplotlib python3-numpy
+          # the fuzz build (scripts/fuzz.sh): clang, its libFuzzer and sanitizer
+          # runtimes, and clang's OpenMP runtime
+          clang libclang-rt-14-dev libomp-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -5,7 +5,10 @@
 # unit and command-line tests there too, so that neither build's results
 # hinge on the instruction set. (The portable build's pair loops are about
 # 5x slower: its validation figures are measured by hand and written on the
-# validation pages, docs/validation/.) Also checks the formatting.
+# validation pages, docs/validation/.) Then the unit and integration tests
+# again, built with AddressSanitizer and UBSan (build-asan/; leaks count),
+# and a short run of the fuzz targets (build-fuzz/, clang): docs/testing.md.
+# Also checks the formatting.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
@@ -16,3 +19,19 @@ cd "$(dirname "$0")/.."
 BUILD_DIR=build-portable NATIVE=OFF ./scripts/build.sh -DSPHFSI_WERROR=ON -DSPHFSI_SHARED=OFF
 (cd build-portable && ctest --output-on-failure -j2 --timeout 600 -L unit)
 (cd build-portable && ctest --output-on-failure -j2 --timeout 600 -R '^(cli|Cli)\.')
+# The sanitizer build (only what the unit and integration labels run) and
+# its tests: every unit test, and the integration tests of the command's
+# input, output and failure paths. The other integration tests run
+# simulations for minutes under ASan (all of them: 28 min on 2 cores); run
+# them with SPHFSI_ASAN_ALL=1 (docs/testing.md).
+BUILD_DIR=build-asan TARGET="sph_unit_tests fsi_unit_tests sph_integration_tests sphfsi" \
+  ./scripts/build.sh -DSPHFSI_WERROR=ON -DSPHFSI_SANITIZE=ON -DSPHFSI_SHARED=OFF
+asan_ctest() { (cd build-asan && ../tests/sanitizers/env.sh ctest --output-on-failure "$@"); }
+if [ "${SPHFSI_ASAN_ALL:-0}" = 1 ]; then
+  asan_ctest -j1 --timeout 3600 -L 'unit|integration'
+else
+  asan_ctest -j2 --timeout 600 -L unit
+  asan_ctest -j2 --timeout 600 -L integration -R '^(cli|Cli|Failure)\.'
+fi
+# The fuzz targets, 60 s each (build-fuzz/, clang).
+FUZZ_TIME=60 ./scripts/fuzz.sh
