@@ -106,6 +106,15 @@ endif()
 if(SPHFSI_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # What the unit and integration labels run, as one target: one make goal
+  # builds it on every core (the sanitizer build in scripts/test.sh; several
+  # goals are built one after the other).
+  add_custom_target(unit_integration_tests)
+  add_dependencies(unit_integration_tests sph_unit_tests fsi_unit_tests sph_integration_tests
+    sphfsi)
+  if(SPHFSI_SHARED)
+    add_dependencies(unit_integration_tests participant_tests)
+  endif()
 endif()
 if(SPHFSI_FUZZ)
   add_subdirectory(fuzz)

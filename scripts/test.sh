@@ -24,7 +24,7 @@ BUILD_DIR=build-portable NATIVE=OFF ./scripts/build.sh -DSPHFSI_WERROR=ON -DSPHF
 # input, output and failure paths. The other integration tests run
 # simulations for minutes under ASan (all of them: 28 min on 2 cores); run
 # them with SPHFSI_ASAN_ALL=1 (docs/testing.md).
-BUILD_DIR=build-asan TARGET="sph_unit_tests fsi_unit_tests sph_integration_tests sphfsi" \
+BUILD_DIR=build-asan TARGET=unit_integration_tests \
   ./scripts/build.sh -DSPHFSI_WERROR=ON -DSPHFSI_SANITIZE=ON -DSPHFSI_SHARED=OFF
 asan_ctest() { (cd build-asan && ../tests/sanitizers/env.sh ctest --output-on-failure "$@"); }
 if [ "${SPHFSI_ASAN_ALL:-0}" = 1 ]; then
