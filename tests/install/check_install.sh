@@ -42,8 +42,11 @@ step "pkg-config Makefile project"
 PKG_CONFIG_PATH=$libdir/pkgconfig make -C "$work/examples" spring_plate_c_pc > "$work/make.log" \
   || { cat "$work/make.log"; exit 1; }
 test -x "$work/examples/spring_plate_c_pc"
-ldd "$work/examples/spring_plate_c_pc" | grep -q "$libdir/libsphfsi_fsi.so" \
-  || LD_LIBRARY_PATH=$libdir ldd "$work/examples/spring_plate_c_pc" | grep -q libsphfsi_sph
+# (ldd's output taken whole first: `ldd | grep -q` fails under pipefail
+# when grep's early exit leaves ldd a SIGPIPE.)
+deps=$(ldd "$work/examples/spring_plate_c_pc")
+grep -q "$libdir/libsphfsi_fsi.so" <<< "$deps" \
+  || grep -q libsphfsi_sph <<< "$(LD_LIBRARY_PATH=$libdir ldd "$work/examples/spring_plate_c_pc")"
 
 step "exported symbols"
 bad=0
