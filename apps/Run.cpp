@@ -530,7 +530,7 @@ void runD(const Case& cs, const RunOptions& opt) {
     const auto dg = sim.diagnostics();
     energy->row(sim.time(),
                 {sim.nextDt(), dg.kinetic_energy, dg.fluid_mass, dg.max_speed,
-                 static_cast<double>(dg.lost_fluid), static_cast<double>(dg.lost_boundary),
+                 static_cast<double>(sim.lostFluid()), static_cast<double>(dg.lost_boundary),
                  dg.boundary_gap, static_cast<double>(dg.penetrations)});
   };
 
@@ -668,11 +668,7 @@ void runD(const Case& cs, const RunOptions& opt) {
       if (!ok && i < bad) bad = i;
       if (P.isFluid(i) && v2 > v2max) v2max = v2;
     }
-    struct {
-      double max_speed;
-      std::size_t lost_fluid;
-      sph::LostParticle last_lost;
-    } const dg{std::sqrt(v2max), sim.lostFluid(), sim.lastLost()};
+    const double maxSpeed = std::sqrt(v2max);
     auto cause = [&](double vmax) {
       if (vmax > 0.1 * c0)
         return fmt::format(
@@ -686,7 +682,7 @@ void runD(const Case& cs, const RunOptions& opt) {
     const std::string where = fmt::format("at step {}, t = {:.6g} s", sim.steps(), sim.time());
     // A particle whose position became NaN leaves the grid: it is removed
     // as lost in the step, and caught here by its record.
-    const sph::LostParticle& lost = dg.last_lost;
+    const sph::LostParticle& lost = sim.lastLost();
     bool lostFinite = true;
     for (int d = 0; d < D; ++d)
       lostFinite = lostFinite && std::isfinite(lost.x[d]) && std::isfinite(lost.v[d]);
@@ -720,28 +716,30 @@ void runD(const Case& cs, const RunOptions& opt) {
           ok = ok && std::isfinite(b.position()[d]) && std::isfinite(b.velocity()[d]);
       } else if (k < coupler.bodyCount() + coupler.solidCount()) {
         const auto& u = coupler.solid(k - coupler.bodyCount()).solid().displacement();
-        for (std::size_t j = 0; j < u.size() && ok; ++j)
-          if (!std::isfinite(u[j]))
-            fail(kNonFiniteExit,
-                 fmt::format("a value is not finite {}: solid '{}' node {} (0-based) has "
-                             "displacement {} ; {}",
-                             where, coupler.structure(k).name(), j / D, u[j], cause(dg.max_speed)));
+        const auto it =
+            std::find_if(u.begin(), u.end(), [](double x) { return !std::isfinite(x); });
+        if (ok && it != u.end())
+          fail(kNonFiniteExit,
+               fmt::format("a value is not finite {}: solid '{}' node {} (0-based) has "
+                           "displacement {} ; {}",
+                           where, coupler.structure(k).name(), (it - u.begin()) / D, *it,
+                           cause(maxSpeed)));
       }
       if (!ok)
         fail(kNonFiniteExit, fmt::format("a value is not finite {}: structure '{}' (its loads or "
                                          "motion); {}",
-                                         where, coupler.structure(k).name(), cause(dg.max_speed)));
+                                         where, coupler.structure(k).name(), cause(maxSpeed)));
     }
-    const double lostFraction =
-        static_cast<double>(dg.lost_fluid) / static_cast<double>(std::max<std::int64_t>(fluid0, 1));
+    const double lostFraction = static_cast<double>(sim.lostFluid()) /
+                                static_cast<double>(std::max<std::int64_t>(fluid0, 1));
     if (lostFraction > run.max_lost_fraction)
       fail(kLostExit,
            fmt::format("{} fluid particles ({:.3g} % of {}) have left the domain {}, more than "
                        "run.max_lost_fraction = {:g}; the last, id {}, left at {} m with velocity "
                        "{} m/s at t = {:.6g} s. The domain ([domain]) may not hold the flow, or "
                        "the flow blew up; {}",
-                       dg.lost_fluid, 100.0 * lostFraction, fluid0, where, run.max_lost_fraction,
-                       lost.id, vec<3>(lost.x), vec<3>(lost.v), lost.t, cause(dg.max_speed)));
+                       sim.lostFluid(), 100.0 * lostFraction, fluid0, where, run.max_lost_fraction,
+                       lost.id, vec<3>(lost.x), vec<3>(lost.v), lost.t, cause(maxSpeed)));
     const double dt = sim.nextDt();
     const sph::DtLimits& L = sim.dtLimits();
     if (!(dt >= run.min_dt_ratio * dt0) && !(sim.time() >= tEnd)) {
@@ -768,14 +766,14 @@ void runD(const Case& cs, const RunOptions& opt) {
                        "the first step's {:.4g} s, limited by {} (sound {:.3g}, force {:.3g}, "
                        "viscous {:.3g}){}; {}",
                        where, dt, run.min_dt_ratio, dt0, L.limiting(), L.sound, L.force, L.viscous,
-                       who, cause(dg.max_speed)));
+                       who, cause(maxSpeed)));
     }
-    if (!warnedSpeed && dg.max_speed > 0.1 * c0) {
+    if (!warnedSpeed && maxSpeed > 0.1 * c0) {
       warnedSpeed = true;
       fmt::print(
           "warning   {}: the fluid's max speed {:.4g} m/s exceeds c0/10 = {:.4g} m/s; density "
           "errors grow as (v/c0)^2 beyond 1 %: raise fluid.sound_speed (c0 >= 10 v_max)\n",
-          where, dg.max_speed, 0.1 * c0);
+          where, maxSpeed, 0.1 * c0);
       std::fflush(stdout);
     }
   };
