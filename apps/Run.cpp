@@ -921,13 +921,29 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-/// Times `steps` calls of step() `repeat` times after a warm-up; returns
+/// The phase times between two readings.
+sph::StepTimes since(const sph::StepTimes& now, const sph::StepTimes& then) {
+  sph::StepTimes d;
+  d.order = now.order - then.order;
+  d.boundary = now.boundary - then.boundary;
+  d.eos = now.eos - then.eos;
+  d.pack = now.pack - then.pack;
+  d.density = now.density - then.density;
+  d.rates = now.rates - then.rates;
+  d.shepard = now.shepard - then.shepard;
+  d.integrate = now.integrate - then.integrate;
+  return d;
+}
+
+/// Times `steps` calls of step() `repeat` times after a warm-up (then
+/// calls mark(): the phase clocks' reading before the timed steps); returns
 /// the wall seconds of each repetition and, through `coupling`, the
 /// coupling seconds within each.
-template <class Step, class CouplingClock>
-std::vector<double> timeSteps(const BenchOptions& opt, Step step, CouplingClock couplingSeconds,
-                              std::vector<double>& coupling) {
+template <class Step, class Mark, class CouplingClock>
+std::vector<double> timeSteps(const BenchOptions& opt, Step step, Mark mark,
+                              CouplingClock couplingSeconds, std::vector<double>& coupling) {
   for (int k = 0; k < 2; ++k) step();  // warm-up: buffers sized, pages touched
+  mark();
   std::vector<double> wall;
   for (int r = 0; r < opt.repeat; ++r) {
     const double c0 = couplingSeconds();
@@ -950,6 +966,9 @@ void benchD(Case cs, const BenchOptions& opt) {
   if (bodies && !cs.petsc_options.empty()) fsi::insertOptions(cs.petsc_options);
   std::vector<double> spacings = opt.spacings;
   if (spacings.empty()) spacings.push_back(params.numerics.spacing);
+  fmt::print("pair loops: {} (sph::Simulation::instructionSet)\n",
+             sph::Simulation<D>::instructionSet());
+  std::vector<std::string> phases;  // the phase table's rows
   fmt::print("{:>10} {:>9} {:>9} {:>8} {:>6} {:>12} {:>10} {:>16} {:>11}{}\n", "particles", "fluid",
              "spacing", "threads", "steps", "p-steps/s", "ns/p-step", "ns/fluid-p-step",
              "B/particle", bodies ? fmt::format(" {:>11}", "coupling %") : std::string());
@@ -965,8 +984,9 @@ void benchD(Case cs, const BenchOptions& opt) {
         alone = std::make_unique<sph::Simulation<D>>(params);
       const sph::Simulation<D>& sim = bodies ? coupler->fluid() : *alone;
       std::vector<double> coupling;
+      sph::StepTimes before;
       const std::vector<double> wall = timeSteps(
-          opt, [&] { bodies ? coupler->step() : alone->step(); },
+          opt, [&] { bodies ? coupler->step() : alone->step(); }, [&] { before = sim.stepTimes(); },
           [&] { return bodies ? coupler->couplingSeconds() : 0.0; }, coupling);
       std::vector<double> rates, shares;
       for (std::size_t r = 0; r < wall.size(); ++r) {
@@ -981,6 +1001,19 @@ void benchD(Case cs, const BenchOptions& opt) {
                  1e9 / rate, 1e9 / rate * np / nf, static_cast<double>(sim.bytes()) / np,
                  bodies ? fmt::format(" {:>11.2f}", median<D>(shares)) : std::string());
       std::fflush(stdout);
+      {
+        // Each phase's wall time over all repetitions, per particle-step.
+        const sph::StepTimes T = since(sim.stepTimes(), before);
+        double wallSum = 0.0, couplingSum = 0.0;
+        for (std::size_t r = 0; r < wall.size(); ++r)
+          wallSum += wall[r], couplingSum += coupling[r];
+        const double per = 1e9 / (np * opt.steps * static_cast<double>(wall.size()));
+        std::string row = fmt::format("{:>10} {:>8}", sim.particles().size(), th);
+        for (double x : {T.order, T.boundary, T.eos, T.pack, T.density, T.rates, T.shepard,
+                         T.integrate, couplingSum, wallSum - T.total() - couplingSum, wallSum})
+          row += fmt::format(" {:>9.1f}", x * per);
+        phases.push_back(row);
+      }
       if (th == opt.threads.back() && dp == spacings.back())
         for (std::size_t k = 0; coupler && k < coupler->solidCount(); ++k) {
           const fsi::ElasticSolid& so = coupler->solid(k).solid();
@@ -994,6 +1027,19 @@ void benchD(Case cs, const BenchOptions& opt) {
     fmt::print(
         "coupling %: the share of the step in the coupling (load sums, structure advance "
         "with its Newton solves, particle motion)\n");
+  fmt::print("\nns per particle-step in each phase of the step, over all repetitions:\n");
+  fmt::print("{:>10} {:>8}", "particles", "threads");
+  for (const char* name : {"order", "boundary", "eos", "pack", "density", "rates", "shepard",
+                           "integrate", "coupling", "other", "step"})
+    fmt::print(" {:>9}", name);
+  fmt::print("\n");
+  for (const std::string& row : phases) fmt::print("{}\n", row);
+  fmt::print(
+      "order: removing particles that left the domain, sorting by cell; boundary: the mDBC "
+      "densities; eos: pressure and sound speed; pack: the fields the pair passes read; "
+      "density, rates, shepard: the pair passes (buffer fills and pair loops) of the continuity "
+      "pass, the full evaluation and the Shepard filter; integrate: kicks, drift, density "
+      "correction; coupling: the structures' share; other: the rest of the step\n");
 }
 
 }  // namespace

@@ -15,8 +15,10 @@
 #include <sph/Particles.hpp>
 #include <vector>
 
-// Internal linkage (an unnamed namespace; these headers serve Simulation.cpp
-// alone): g++ then inlines the pair loops into the passes as it did when
+#include "PairPasses.hpp"  // kReach
+
+// Internal linkage (an unnamed namespace; these headers serve PairPasses.cpp
+// alone, and the unit tests): g++ then inlines the pair loops into the passes as it did when
 // they lived in Simulation.cpp (with external linkage bench2d ran 12 %
 // slower, with the same results).
 namespace sph::detail {
@@ -30,13 +32,6 @@ namespace {  // NOLINT(google-build-namespaces)
 using Real = float;
 
 inline constexpr int kSimdPad = 16;  // buffers are padded to a multiple of this
-/// Cells per kernel support 2h: cells of size 2h / kReach, stencils of
-/// (2 kReach + 1)^D cells. Measured on the bench cases (2 threads): in 3D
-/// cells of size h (5x5x5) beat 2h by 7 %; in 2D cells of size 2h (3x3)
-/// beat h by 1.6x, since a cell of size h holds only ~2 particles there and
-/// the buffer fill is then paid for too few targets.
-template <int D>
-inline constexpr int kReach = D == 2 ? 1 : 2;
 inline constexpr Real kFar = 1e15f;  // relative position of padding entries: never a neighbour
 
 /// Neighbour data of one target cell's stencil, copied once into contiguous

@@ -11,8 +11,8 @@
 
 #include "NeighborBuffers.hpp"
 
-// Internal linkage (an unnamed namespace; these headers serve Simulation.cpp
-// alone): g++ then inlines the pair loops into the passes as it did when
+// Internal linkage (an unnamed namespace; these headers serve PairPasses.cpp
+// alone, and the unit tests): g++ then inlines the pair loops into the passes as it did when
 // they lived in Simulation.cpp (with external linkage bench2d ran 12 %
 // slower, with the same results).
 namespace sph::detail {

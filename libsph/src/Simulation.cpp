@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sph/Error.hpp>
 #include <sph/Geometry.hpp>
 #include <sph/Kernel.hpp>
@@ -12,46 +13,54 @@
 #include <string>
 
 #include "BoundaryModel.hpp"
-#include "NeighborBuffers.hpp"
 #include "Ordering.hpp"
-#include "PairTerms.hpp"
+#include "PairPasses.hpp"
 #include "TimeStep.hpp"
 
 namespace sph {
 
-using namespace detail;  // the pair loops and their buffers
+using namespace detail;  // the pair passes, the ordering, the boundary model
+
+namespace {
+/// Adds the wall time from its construction to its destruction to `sum`.
+class Lap {
+ public:
+  explicit Lap(double& sum) : sum_(sum), t0_(omp_get_wtime()) {}
+  ~Lap() { sum_ += omp_get_wtime() - t0_; }
+  Lap(const Lap&) = delete;
+  Lap& operator=(const Lap&) = delete;
+
+ private:
+  double& sum_;
+  double t0_;
+};
+}  // namespace
 
 template <int D>
 struct Simulation<D>::Impl {
-  std::vector<NeighborBuffer<D>> buffers;  // one per thread
-  std::vector<double> p, prho2, c;         // per particle, from the EOS
-  std::vector<double> drhoLeft;            // continuity rate at the start of the step
-  Packed<D> packed;                        // what the pair loops read
-  OrderingScratch ordering;                // its f64 also takes the Shepard output
+  std::vector<double> p, prho2, c;        // per particle, from the EOS
+  std::vector<double> drhoLeft;           // continuity rate at the start of the step
+  std::unique_ptr<PairPasses<D>> passes;  // the pair loops, for this CPU
+  PassParams pass;                        // their constants
+  OrderingScratch ordering;               // its f64 also takes the Shepard output
   std::unique_ptr<BoundaryModel<D>> boundary;
 
-  PairConsts consts(const CaseParams& prm, double h, double c0) const {
-    const auto g = prm.gravityVector();
-    return {Real(h),
-            Real(0.01 * h * h),
-            Real(4.0 * h * h),
-            Real(prm.fluid.q1),
-            Real(prm.fluid.q2),
-            Real(2.0 * prm.fluid.viscosity),
-            Real(prm.fluid.boundary_viscosity),
-            Real(2.0 * prm.numerics.density_diffusion * h * c0),
-            Real(prm.fluid.rho0 / (c0 * c0)),
-            Real(g[0]),
-            Real(g[1]),
-            Real(g[2])};
+  static PassParams passParams(const CaseParams& prm, double h, double c0) {
+    PassParams pp;
+    pp.kernel = prm.numerics.kernel;
+    pp.h = h;
+    pp.eta2 = 0.01 * h * h;
+    pp.supp2 = 4.0 * h * h;
+    pp.q1 = prm.fluid.q1;
+    pp.q2 = prm.fluid.q2;
+    pp.visc2 = 2.0 * prm.fluid.viscosity;
+    pp.bvisc = prm.fluid.boundary_viscosity;
+    pp.diff = 2.0 * prm.numerics.density_diffusion * h * c0;
+    pp.kH = prm.fluid.rho0 / (c0 * c0);
+    pp.g = prm.gravityVector();
+    pp.diffuse = prm.numerics.density_diffusion > 0.0;
+    return pp;
   }
-  /// Before each parallel region that calls buffer(): one buffer for each
-  /// thread the region may run (the thread count can grow between steps).
-  void prepareBuffers() {
-    const auto n = static_cast<std::size_t>(omp_get_max_threads());
-    if (buffers.size() < n) buffers.resize(n);
-  }
-  NeighborBuffer<D>& buffer() { return buffers.at(static_cast<std::size_t>(omp_get_thread_num())); }
 };
 
 template <int D>
@@ -77,6 +86,8 @@ void Simulation<D>::init() {
   impl_ = std::make_unique<Impl>();
   h_ = params_.numerics.h_factor * params_.numerics.spacing;
   impl_->boundary = BoundaryModel<D>::make(params_, h_, eos_.rho0);
+  impl_->passes = makePairPasses<D>();
+  impl_->pass = Impl::passParams(params_, h_, eos_.c0());
   if (pts_.size() == 0) throw Error("simulation: the case creates no particles");
   domain_ = params_.domain ? *params_.domain : defaultDomain<D>(pts_, h_);
   grid_ = CellGrid<D>(domain_, 2.0 * h_ / kReach<D>);
@@ -108,7 +119,13 @@ void Simulation<D>::updateGates() {
 
 template <int D>
 void Simulation<D>::applyBoundaryModel() {
+  const Lap lap(times_.boundary);
   impl_->boundary->beforeEvaluation(pts_, grid_);
+}
+
+template <int D>
+const char* Simulation<D>::instructionSet() {
+  return pairPassesIsa();
 }
 
 template <int D>
@@ -116,6 +133,7 @@ void Simulation<D>::computeRates() {
   applyBoundaryModel();
   Impl& I = *impl_;
   const std::size_t n = pts_.size();
+  std::optional<Lap> lap(std::in_place, times_.eos);
   I.p.resize(n);
   I.prho2.resize(n);
   I.c.resize(n);
@@ -126,69 +144,18 @@ void Simulation<D>::computeRates() {
     I.prho2[i] = I.p[i] / (rho * rho);
     I.c[i] = eos_.soundSpeed(rho);
   }
-  const PairConsts pc = I.consts(params_, h_, eos_.c0());
-  const bool diffuse = params_.numerics.density_diffusion > 0.0;
-  const auto g = params_.gravityVector();
-  double cmax = 0.0, mumax = 0.0, amax2 = 0.0;
-  Real gap2 = kFar;              // nearest fluid-boundary pair
   for (int d = 0; d < D; ++d) {  // zero except where a structure particle sees fluid
     fpress_[d].assign(n, 0.0);
     fvisc_[d].assign(n, 0.0);
   }
-  I.packed.pack(pts_, I.prho2, I.c);
-  I.prepareBuffers();
-  dispatchKernel<D>(params_.numerics.kernel, h_, [&](const auto& kern) {
-#pragma omp parallel reduction(max : cmax, mumax, amax2) reduction(min : gap2)
-    {
-      NeighborBuffer<D>& B = I.buffer();
-      forEachCell<D>(grid_, [&](std::int64_t cell, std::uint32_t b, std::uint32_t e) {
-        if (I.packed.fluidBefore[e] == I.packed.fluidBefore[b] &&
-            !I.packed.fluidNear(grid_, cell)) {
-          for (std::uint32_t i = b; i < e; ++i) pts_.drho[i] = 0.0;  // dry boundary
-          return;
-        }
-        const auto origin = originOf(pts_, b);
-        fillBuffer(B, grid_, cell, I.packed, origin.data(), true);
-        for (std::uint32_t i = b; i < e; ++i) {
-          const Target<D> ti = target(pts_, I.packed, i, origin.data());
-          cmax = std::max(cmax, I.c[i]);
-          if (pts_.isStructure(i)) {
-            double ap[D], av[D];
-            Real g2;
-            structureRates<D>(kern, pc, B, ti, ap, av, pts_.drho[i], g2);
-            gap2 = std::min(gap2, g2);
-            for (int d = 0; d < D; ++d) {
-              fpress_[d][i] = pts_.mass[i] * ap[d];
-              fvisc_[d][i] = pts_.mass[i] * av[d];
-            }
-            continue;
-          }
-          if (!pts_.isFluid(i)) {
-            Real g2;
-            pts_.drho[i] = densityRate<D, true, false, true>(kern, pc, B, ti, &g2);
-            gap2 = std::min(gap2, g2);
-            continue;
-          }
-          double acc[D], dr;
-          const Real mu = diffuse ? fluidRates<D, true>(kern, pc, B, ti, acc, dr)
-                                  : fluidRates<D, false>(kern, pc, B, ti, acc, dr);
-          mumax = std::max(mumax, double(mu));
-          double a2 = 0.0;
-          for (int d = 0; d < D; ++d) {
-            acc[d] += g[d];
-            pts_.a[d][i] = acc[d];
-            a2 += acc[d] * acc[d];
-          }
-          pts_.drho[i] = dr;
-          amax2 = std::max(amax2, a2);
-        }
-      });
-    }
-  });
-  limits_ = timeStepLimits(params_, h_, cmax, mumax, amax2);
-  const double inf = std::numeric_limits<double>::infinity();
+  lap.emplace(times_.pack);
+  I.passes->pack(pts_, I.prho2, I.c);
+  lap.emplace(times_.rates);
+  const RateMaxima r = I.passes->rates(pts_, grid_, I.c, I.pass, fpress_, fvisc_);
+  lap.reset();
+  limits_ = timeStepLimits(params_, h_, r.cmax, r.mumax, r.amax2);
   const double dp = params_.numerics.spacing;
-  gap_ = gap2 < kFar ? std::sqrt(double(gap2)) : inf;
+  gap_ = r.gap;
   if (gap_ < kPenetrationGap * dp) {
     ++penetrations_;
     if (gap_ < closest_) closest_ = gap_, closestTime_ = t_;
@@ -198,58 +165,25 @@ void Simulation<D>::computeRates() {
 template <int D>
 void Simulation<D>::computeDensityRates() {
   Impl& I = *impl_;
-  const PairConsts pc = I.consts(params_, h_, eos_.c0());
-  const bool diffuse = params_.numerics.density_diffusion > 0.0;
-  I.packed.pack(pts_, I.prho2, I.c);
-  I.prepareBuffers();
-  dispatchKernel<D>(params_.numerics.kernel, h_, [&](const auto& kern) {
-#pragma omp parallel
-    {
-      NeighborBuffer<D>& B = I.buffer();
-      forEachCell<D>(grid_, [&](std::int64_t cell, std::uint32_t b, std::uint32_t e) {
-        if (I.packed.fluidBefore[e] == I.packed.fluidBefore[b] &&
-            !I.packed.fluidNear(grid_, cell)) {
-          for (std::uint32_t i = b; i < e; ++i) pts_.drho[i] = 0.0;  // dry boundary
-          return;
-        }
-        const auto origin = originOf(pts_, b);
-        fillBuffer(B, grid_, cell, I.packed, origin.data(), false);
-        for (std::uint32_t i = b; i < e; ++i) {
-          const Target<D> ti = target(pts_, I.packed, i, origin.data());
-          if (!pts_.isFluid(i))
-            pts_.drho[i] = densityRate<D, true, false>(kern, pc, B, ti);
-          else if (diffuse)
-            pts_.drho[i] = densityRate<D, false, true>(kern, pc, B, ti);
-          else
-            pts_.drho[i] = densityRate<D, false, false>(kern, pc, B, ti);
-        }
-      });
-    }
-  });
+  {
+    const Lap lap(times_.pack);
+    I.passes->pack(pts_, I.prho2, I.c);
+  }
+  const Lap lap(times_.density);
+  I.passes->density(pts_, grid_, I.pass);
 }
 
 template <int D>
 void Simulation<D>::applyShepardFilter() {
   Impl& I = *impl_;
+  {
+    const Lap lap(times_.pack);
+    I.passes->pack(pts_, I.prho2, I.c);
+  }
+  const Lap lap(times_.shepard);
   std::vector<double>& out = I.ordering.f64;
   out.assign(pts_.rho.begin(), pts_.rho.end());
-  const PairConsts pc = I.consts(params_, h_, eos_.c0());
-  I.packed.pack(pts_, I.prho2, I.c);
-  I.prepareBuffers();
-  dispatchKernel<D>(params_.numerics.kernel, h_, [&](const auto& kern) {
-#pragma omp parallel
-    {
-      NeighborBuffer<D>& B = I.buffer();
-      forEachCell<D>(grid_, [&](std::int64_t cell, std::uint32_t b, std::uint32_t e) {
-        if (I.packed.fluidBefore[e] == I.packed.fluidBefore[b]) return;  // no fluid to filter
-        const auto origin = originOf(pts_, b);
-        fillBuffer(B, grid_, cell, I.packed, origin.data(), false);
-        for (std::uint32_t i = b; i < e; ++i)
-          if (pts_.isFluid(i))
-            out[i] = shepardDensity<D>(kern, pc, B, target(pts_, I.packed, i, origin.data()));
-      });
-    }
-  });
+  I.passes->shepard(pts_, grid_, I.pass, out);
   pts_.rho.swap(out);
 }
 
@@ -277,13 +211,16 @@ double Simulation<D>::beginStep() {
   requirePhase(Phase::Ready, "beginStep");
   dt_ = nextDt();
   const double half = 0.5 * dt_;
-  updateGates();
-  // 1. Kick: v^{n+1/2} = v^n + dt/2 a^n.
-  const std::size_t n = pts_.size();
+  {
+    const Lap lap(times_.integrate);
+    updateGates();
+    // 1. Kick: v^{n+1/2} = v^n + dt/2 a^n.
+    const std::size_t n = pts_.size();
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    if (pts_.isFluid(i))
-      for (int d = 0; d < D; ++d) pts_.v[d][i] += half * pts_.a[d][i];
+    for (std::size_t i = 0; i < n; ++i)
+      if (pts_.isFluid(i))
+        for (int d = 0; d < D; ++d) pts_.v[d][i] += half * pts_.a[d][i];
+  }
   // 2. Continuity at x^n with v^{n+1/2} (the density must be advanced with
   //    the half-step velocity: rates taken from one simultaneous evaluation
   //    make the acoustic modes grow like forward Euler).
@@ -295,6 +232,7 @@ double Simulation<D>::beginStep() {
 template <int D>
 void Simulation<D>::drift(StructureDrift structure) {
   requirePhase(Phase::Kicked, "drift");
+  const Lap lap(times_.integrate);
   const double dt = dt_;
   const double stop = nextStop();
   const bool lands = dt == stop - t_;  // lands on the stop (or end_time) exactly
@@ -325,13 +263,20 @@ void Simulation<D>::endStep() {
   const double half = 0.5 * dt_;
   const double rho0 = eos_.rho0;
   const BoundaryModel<D>& bm = *I.boundary;
-  removeOutside(pts_, grid_, I.ordering, lost_fluid_, lost_boundary_, lastLost_, t_);
-  sortByCell(pts_, grid_, I.ordering);
+  {
+    const Lap lap(times_.order);
+    removeOutside(pts_, grid_, I.ordering, lost_fluid_, lost_boundary_, lastLost_, t_);
+    sortByCell(pts_, grid_, I.ordering);
+  }
   // 4. Forces at x^{n+1} with rho*, and the continuity rate at x^{n+1};
   //    the density is then corrected to the trapezoidal rule (second order).
-  I.drhoLeft.assign(pts_.drho.begin(), pts_.drho.end());
+  {
+    const Lap lap(times_.integrate);
+    I.drhoLeft.assign(pts_.drho.begin(), pts_.drho.end());
+  }
   computeRates();
   const std::size_t m = pts_.size();
+  std::optional<Lap> lap(std::in_place, times_.integrate);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < m; ++i) {
     const double r = pts_.rho[i] + half * (pts_.drho[i] - I.drhoLeft[i]);
@@ -343,6 +288,7 @@ void Simulation<D>::endStep() {
       pts_.rho[i] = std::max(rho0, r);
     }
   }
+  lap.reset();
   // 6. The Shepard filter every N steps.
   const int every = params_.numerics.shepard_every;
   if (every > 0 && nsteps_ % every == 0) applyShepardFilter();
@@ -417,8 +363,7 @@ template <int D>
 std::size_t Simulation<D>::bytes() const {
   std::size_t b = pts_.bytes() + grid_.bytes();
   const Impl& I = *impl_;
-  for (const auto& B : I.buffers) b += B.bytes();
-  b += I.packed.bytes() + I.drhoLeft.capacity() * sizeof(double);
+  b += I.passes->bytes() + I.drhoLeft.capacity() * sizeof(double);
   b += (I.p.capacity() + I.prho2.capacity() + I.c.capacity()) * sizeof(double);
   b += I.ordering.bytes() + I.boundary->bytes();
   return b;

@@ -55,6 +55,23 @@ struct Diagnostics {
   LostParticle last_lost;     ///< the last particle removed for leaving the domain
 };
 
+/// Wall time of each phase of the steps taken so far [s] (`sphfsi bench`
+/// prints them per particle-step).
+/// The pair passes' times hold their buffer fills and pair loops.
+struct StepTimes {
+  double order = 0;      ///< removing particles that left the domain; sorting by cell
+  double boundary = 0;   ///< the boundary model's densities (mDBC; nothing for dynamic)
+  double eos = 0;        ///< pressure and sound speed from the density
+  double pack = 0;       ///< packing the fields the pair passes read
+  double density = 0;    ///< the continuity pass at the start of the step
+  double rates = 0;      ///< the full evaluation (forces, continuity)
+  double shepard = 0;    ///< the Shepard filter's pass
+  double integrate = 0;  ///< kicks, drift, density correction, gates
+  double total() const {
+    return order + boundary + eos + pack + density + rates + shepard + integrate;
+  }
+};
+
 namespace detail {
 template <int D>
 struct StepPhases;
@@ -154,6 +171,11 @@ class Simulation {
   const LostParticle& lastLost() const { return lastLost_; }
   /// Bytes held by particles, grid and per-thread buffers.
   std::size_t bytes() const;
+  /// The phases' wall times since construction.
+  const StepTimes& stepTimes() const { return times_; }
+  /// The instruction set the pair loops run with ("avx512", "avx2",
+  /// "sse2"; "native" in a -march=native build): see docs/performance.md.
+  static const char* instructionSet();
 
   /// Everything a step reads that earlier steps wrote: the particles, the
   /// neighbour grid they are sorted on, the time and step count, the dt
@@ -228,6 +250,7 @@ class Simulation {
   double stop_ = 0.0;
   Phase phase_ = Phase::Ready;
   double dt_ = 0.0;  // of the step under way
+  StepTimes times_;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -1,0 +1,174 @@
+// The pair passes of one instruction set (PairPasses.hpp): compiled once
+// per variant, each time with SPH_PASSES_ISA naming its namespace and
+// SPH_PASSES_ISA_NAME its name (libsph/CMakeLists.txt).
+#include "PairPasses.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <limits>
+
+#include "NeighborBuffers.hpp"
+#include "PairTerms.hpp"
+
+#ifndef SPH_PASSES_ISA
+#error "SPH_PASSES_ISA must name the variant's namespace (libsph/CMakeLists.txt)"
+#endif
+
+namespace sph::detail::SPH_PASSES_ISA {
+namespace {
+
+PairConsts consts(const PassParams& p) {
+  return {Real(p.h),     Real(p.eta2), Real(p.supp2), Real(p.q1),   Real(p.q2),   Real(p.visc2),
+          Real(p.bvisc), Real(p.diff), Real(p.kH),    Real(p.g[0]), Real(p.g[1]), Real(p.g[2])};
+}
+
+template <int D>
+class Passes final : public PairPasses<D> {
+ public:
+  void pack(const Particles<D>& P, const std::vector<double>& prho2,
+            const std::vector<double>& c) override {
+    packed_.pack(P, prho2, c);
+  }
+
+  RateMaxima rates(Particles<D>& pts, const CellGrid<D>& grid, const std::vector<double>& cs,
+                   const PassParams& prm, std::array<std::vector<double>, D>& fpress,
+                   std::array<std::vector<double>, D>& fvisc) override {
+    const PairConsts pc = consts(prm);
+    const bool diffuse = prm.diffuse;
+    const auto& g = prm.g;
+    double cmax = 0.0, mumax = 0.0, amax2 = 0.0;
+    Real gap2 = kFar;  // nearest fluid-boundary pair
+    prepareBuffers();
+    dispatchKernel<D>(prm.kernel, prm.h, [&](const auto& kern) {
+#pragma omp parallel reduction(max : cmax, mumax, amax2) reduction(min : gap2)
+      {
+        NeighborBuffer<D>& B = buffer();
+        forEachCell<D>(grid, [&](std::int64_t cell, std::uint32_t b, std::uint32_t e) {
+          if (packed_.fluidBefore[e] == packed_.fluidBefore[b] && !packed_.fluidNear(grid, cell)) {
+            for (std::uint32_t i = b; i < e; ++i) pts.drho[i] = 0.0;  // dry boundary
+            return;
+          }
+          const auto origin = originOf(pts, b);
+          fillBuffer(B, grid, cell, packed_, origin.data(), true);
+          for (std::uint32_t i = b; i < e; ++i) {
+            const Target<D> ti = target(pts, packed_, i, origin.data());
+            cmax = std::max(cmax, cs[i]);
+            if (pts.isStructure(i)) {
+              double ap[D], av[D];
+              Real g2;
+              structureRates<D>(kern, pc, B, ti, ap, av, pts.drho[i], g2);
+              gap2 = std::min(gap2, g2);
+              for (int d = 0; d < D; ++d) {
+                fpress[d][i] = pts.mass[i] * ap[d];
+                fvisc[d][i] = pts.mass[i] * av[d];
+              }
+              continue;
+            }
+            if (!pts.isFluid(i)) {
+              Real g2;
+              pts.drho[i] = densityRate<D, true, false, true>(kern, pc, B, ti, &g2);
+              gap2 = std::min(gap2, g2);
+              continue;
+            }
+            double acc[D], dr;
+            const Real mu = diffuse ? fluidRates<D, true>(kern, pc, B, ti, acc, dr)
+                                    : fluidRates<D, false>(kern, pc, B, ti, acc, dr);
+            mumax = std::max(mumax, double(mu));
+            double a2 = 0.0;
+            for (int d = 0; d < D; ++d) {
+              acc[d] += g[d];
+              pts.a[d][i] = acc[d];
+              a2 += acc[d] * acc[d];
+            }
+            pts.drho[i] = dr;
+            amax2 = std::max(amax2, a2);
+          }
+        });
+      }
+    });
+    const double gap =
+        gap2 < kFar ? std::sqrt(double(gap2)) : std::numeric_limits<double>::infinity();
+    return {cmax, mumax, amax2, gap};
+  }
+
+  void density(Particles<D>& pts, const CellGrid<D>& grid, const PassParams& prm) override {
+    const PairConsts pc = consts(prm);
+    const bool diffuse = prm.diffuse;
+    prepareBuffers();
+    dispatchKernel<D>(prm.kernel, prm.h, [&](const auto& kern) {
+#pragma omp parallel
+      {
+        NeighborBuffer<D>& B = buffer();
+        forEachCell<D>(grid, [&](std::int64_t cell, std::uint32_t b, std::uint32_t e) {
+          if (packed_.fluidBefore[e] == packed_.fluidBefore[b] && !packed_.fluidNear(grid, cell)) {
+            for (std::uint32_t i = b; i < e; ++i) pts.drho[i] = 0.0;  // dry boundary
+            return;
+          }
+          const auto origin = originOf(pts, b);
+          fillBuffer(B, grid, cell, packed_, origin.data(), false);
+          for (std::uint32_t i = b; i < e; ++i) {
+            const Target<D> ti = target(pts, packed_, i, origin.data());
+            if (!pts.isFluid(i))
+              pts.drho[i] = densityRate<D, true, false>(kern, pc, B, ti);
+            else if (diffuse)
+              pts.drho[i] = densityRate<D, false, true>(kern, pc, B, ti);
+            else
+              pts.drho[i] = densityRate<D, false, false>(kern, pc, B, ti);
+          }
+        });
+      }
+    });
+  }
+
+  void shepard(const Particles<D>& pts, const CellGrid<D>& grid, const PassParams& prm,
+               std::vector<double>& out) override {
+    const PairConsts pc = consts(prm);
+    prepareBuffers();
+    dispatchKernel<D>(prm.kernel, prm.h, [&](const auto& kern) {
+#pragma omp parallel
+      {
+        NeighborBuffer<D>& B = buffer();
+        forEachCell<D>(grid, [&](std::int64_t cell, std::uint32_t b, std::uint32_t e) {
+          if (packed_.fluidBefore[e] == packed_.fluidBefore[b]) return;  // no fluid to filter
+          const auto origin = originOf(pts, b);
+          fillBuffer(B, grid, cell, packed_, origin.data(), false);
+          for (std::uint32_t i = b; i < e; ++i)
+            if (pts.isFluid(i))
+              out[i] = shepardDensity<D>(kern, pc, B, target(pts, packed_, i, origin.data()));
+        });
+      }
+    });
+  }
+
+  std::size_t bytes() const override {
+    std::size_t b = packed_.bytes();
+    for (const auto& B : buffers_) b += B.bytes();
+    return b;
+  }
+
+ private:
+  /// Before each parallel region that calls buffer(): one buffer for each
+  /// thread the region may run (the thread count can grow between steps).
+  void prepareBuffers() {
+    const auto n = static_cast<std::size_t>(omp_get_max_threads());
+    if (buffers_.size() < n) buffers_.resize(n);
+  }
+  NeighborBuffer<D>& buffer() {
+    return buffers_.at(static_cast<std::size_t>(omp_get_thread_num()));
+  }
+
+  Packed<D> packed_;                        // what the pair loops read
+  std::vector<NeighborBuffer<D>> buffers_;  // one per thread
+};
+
+}  // namespace
+
+template <int D>
+std::unique_ptr<PairPasses<D>> make() {
+  return std::make_unique<Passes<D>>();
+}
+template std::unique_ptr<PairPasses<2>> make<2>();
+template std::unique_ptr<PairPasses<3>> make<3>();
+
+}  // namespace sph::detail::SPH_PASSES_ISA

@@ -1,0 +1,104 @@
+// Picks the pair passes' variant for this CPU (PairPasses.hpp). Compiled
+// with the build's own flags; SPH_PASSES_MULTI is set when the variants
+// avx512, avx2 and sse2 are compiled (a portable x86-64 build), otherwise
+// the one variant is namespace `build`, named SPH_PASSES_ONE_NAME ("native"
+// in a -march=native build, "generic" on another architecture).
+#include <cstdlib>
+#include <sph/Error.hpp>
+#include <string>
+
+#include "PairPasses.hpp"
+
+namespace sph::detail {
+
+#define SPH_DECLARE_PASSES(ns)                              \
+  namespace ns {                                            \
+  template <int D>                                          \
+  std::unique_ptr<PairPasses<D>> make();                    \
+  extern template std::unique_ptr<PairPasses<2>> make<2>(); \
+  extern template std::unique_ptr<PairPasses<3>> make<3>(); \
+  }
+#if SPH_PASSES_MULTI
+SPH_DECLARE_PASSES(avx512)
+SPH_DECLARE_PASSES(avx2)
+SPH_DECLARE_PASSES(sse2)
+#else
+SPH_DECLARE_PASSES(build)
+#endif
+#undef SPH_DECLARE_PASSES
+
+namespace {
+
+#if SPH_PASSES_MULTI
+// The x86-64 micro-architecture levels the variants are compiled for
+// (-march=x86-64-v4 and -v3). g++ 12 names the levels; clang 14 (the fuzz
+// build) only their features.
+bool cpuRuns(const std::string& isa) {
+  __builtin_cpu_init();
+#if defined(__clang__)
+  const bool v3 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+                  __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2");
+  const bool v4 = v3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                  __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
+                  __builtin_cpu_supports("avx512vl");
+#else
+  const bool v3 = __builtin_cpu_supports("x86-64-v3");
+  const bool v4 = __builtin_cpu_supports("x86-64-v4");
+#endif
+  if (isa == "avx512") return v4;
+  if (isa == "avx2") return v3;
+  return isa == "sse2";
+}
+constexpr const char* kVariants[] = {"avx512", "avx2", "sse2"};
+#else
+constexpr const char* kVariants[] = {SPH_PASSES_ONE_NAME};
+bool cpuRuns(const std::string&) { return true; }
+#endif
+
+std::string pick() {
+  const char* env = std::getenv("SPHFSI_ISA");
+  if (env && *env) {
+    const std::string want = env;
+    std::string names;
+    for (const char* v : kVariants) {
+      if (want == v) {
+        if (!cpuRuns(want))
+          throw Error("SPHFSI_ISA=" + want + ": this CPU does not run " + want +
+                      " instructions; leave SPHFSI_ISA unset to take the widest it runs");
+        return want;
+      }
+      names += std::string(names.empty() ? "" : ", ") + v;
+    }
+    throw Error("SPHFSI_ISA=" + want + ": this build has the pair loops for " + names +
+                " only; leave SPHFSI_ISA unset to take the widest the CPU runs");
+  }
+  for (const char* v : kVariants)
+    if (cpuRuns(v)) return v;
+  return kVariants[std::size(kVariants) - 1];
+}
+
+const std::string& chosen() {
+  static const std::string isa = pick();
+  return isa;
+}
+
+}  // namespace
+
+const char* pairPassesIsa() { return chosen().c_str(); }
+
+template <int D>
+std::unique_ptr<PairPasses<D>> makePairPasses() {
+  const std::string& isa = chosen();
+#if SPH_PASSES_MULTI
+  if (isa == "avx512") return avx512::make<D>();
+  if (isa == "avx2") return avx2::make<D>();
+  return sse2::make<D>();
+#else
+  (void)isa;
+  return build::make<D>();
+#endif
+}
+template std::unique_ptr<PairPasses<2>> makePairPasses<2>();
+template std::unique_ptr<PairPasses<3>> makePairPasses<3>();
+
+}  // namespace sph::detail
