@@ -926,7 +926,6 @@ sph::StepTimes since(const sph::StepTimes& now, const sph::StepTimes& then) {
   sph::StepTimes d;
   d.order = now.order - then.order;
   d.boundary = now.boundary - then.boundary;
-  d.eos = now.eos - then.eos;
   d.pack = now.pack - then.pack;
   d.density = now.density - then.density;
   d.rates = now.rates - then.rates;
@@ -1009,8 +1008,8 @@ void benchD(Case cs, const BenchOptions& opt) {
           wallSum += wall[r], couplingSum += coupling[r];
         const double per = 1e9 / (np * opt.steps * static_cast<double>(wall.size()));
         std::string row = fmt::format("{:>10} {:>8}", sim.particles().size(), th);
-        for (double x : {T.order, T.boundary, T.eos, T.pack, T.density, T.rates, T.shepard,
-                         T.integrate, couplingSum, wallSum - T.total() - couplingSum, wallSum})
+        for (double x : {T.order, T.boundary, T.pack, T.density, T.rates, T.shepard, T.integrate,
+                         couplingSum, wallSum - T.total() - couplingSum, wallSum})
           row += fmt::format(" {:>9.1f}", x * per);
         phases.push_back(row);
       }
@@ -1029,14 +1028,15 @@ void benchD(Case cs, const BenchOptions& opt) {
         "with its Newton solves, particle motion)\n");
   fmt::print("\nns per particle-step in each phase of the step, over all repetitions:\n");
   fmt::print("{:>10} {:>8}", "particles", "threads");
-  for (const char* name : {"order", "boundary", "eos", "pack", "density", "rates", "shepard",
-                           "integrate", "coupling", "other", "step"})
+  for (const char* name : {"order", "boundary", "pack", "density", "rates", "shepard", "integrate",
+                           "coupling", "other", "step"})
     fmt::print(" {:>9}", name);
   fmt::print("\n");
   for (const std::string& row : phases) fmt::print("{}\n", row);
   fmt::print(
       "order: removing particles that left the domain, sorting by cell; boundary: the mDBC "
-      "densities; eos: pressure and sound speed; pack: the fields the pair passes read; "
+      "densities; pack: the fields the pair passes read (the full evaluation's with the "
+      "pressure and sound speed); "
       "density, rates, shepard: the pair passes (buffer fills and pair loops) of the continuity "
       "pass, the full evaluation and the Shepard filter; integrate: kicks, drift, density "
       "correction; coupling: the structures' share; other: the rest of the step\n");

@@ -481,8 +481,10 @@ void Coupler<D>::resume(const StateBag& bag) {
     P.v[d] = bag.real("fluid/v" + k, n);
     P.a[d] = bag.real("fluid/a" + k, n);
     P.ghost[d] = bag.real("fluid/ghost" + k, n);
-    f.fpress[d] = bag.real("fluid/force_pressure" + k, n);
-    f.fvisc[d] = bag.real("fluid/force_viscous" + k, n);
+    // One per particle, or none when no particle is a structure's.
+    const std::size_t nf = bag.real("fluid/force_pressure" + k).empty() ? 0 : n;
+    f.fpress[d] = bag.real("fluid/force_pressure" + k, nf);
+    f.fvisc[d] = bag.real("fluid/force_viscous" + k, nf);
   }
   P.rho = bag.real("fluid/rho", n);
   P.drho = bag.real("fluid/drho", n);

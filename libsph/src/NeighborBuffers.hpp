@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <sph/Eos.hpp>
 #include <sph/Kernel.hpp>
 #include <sph/NeighborGrid.hpp>
 #include <sph/Params.hpp>
@@ -56,61 +57,87 @@ struct alignas(64) NeighborBuffer {
 };
 
 /// out[k] = number of fluid particles among 0..k-1 (particles sorted by
-/// cell, so a run of indices is a run of cells).
+/// cell, so a run of indices is a run of cells): a prefix sum over the
+/// threads' static blocks.
 template <int D>
 void countFluidBefore(const Particles<D>& P, std::vector<std::uint32_t>& out) {
-  out.resize(P.size() + 1);
+  const std::size_t n = P.size();
+  out.resize(n + 1);
   out[0] = 0;
-  for (std::size_t k = 0; k < P.size(); ++k) out[k + 1] = out[k] + (P.isFluid(k) ? 1u : 0u);
+  std::vector<std::uint32_t> blockSum;
+#pragma omp parallel
+  {
+    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
+#pragma omp single
+    blockSum.assign(nt + 1, 0u);
+    std::uint32_t sum = 0;
+    for (std::size_t k = lo; k < hi; ++k) out[k + 1] = sum += (P.isFluid(k) ? 1u : 0u);
+    blockSum[t + 1] = sum;
+#pragma omp barrier
+#pragma omp single
+    for (std::size_t k = 0; k < nt; ++k) blockSum[k + 1] += blockSum[k];
+    const std::uint32_t before = blockSum[t];
+    if (before)
+      for (std::size_t k = lo; k < hi; ++k) out[k + 1] += before;
+  }
 }
 
-/// The fields the pair loops read, copied once per pass in sorted order
-/// into arrays padded by kSimdPad entries, so that the buffer fill may copy
-/// whole chunks past the end of a run. Positions stay in double here.
+/// The fields the pair loops read, copied in sorted order into arrays
+/// padded by kSimdPad entries, so that the buffer fill may copy whole
+/// chunks past the end of a run; the positions are read from the particles
+/// themselves. Mass, kind and fluidBefore change only with the particles'
+/// order: pack() copies them when `layout` differs from the last pack's.
 template <int D>
 struct Packed {
-  std::array<std::vector<double>, D> x;
+  std::array<const double*, D> x{};  ///< the particles' positions (P.x[d].data())
+  std::size_t n = 0;                 ///< particles
   std::array<std::vector<Real>, D> v;
   std::vector<Real> rho, prho2, c, m, fluid;
   /// fluidBefore[i]: number of fluid particles among 0..i-1 (sorted order).
   std::vector<std::uint32_t> fluidBefore;
+  std::uint64_t layout = ~std::uint64_t(0);
 
-  void pack(const Particles<D>& P, const std::vector<double>& prho2In,
-            const std::vector<double>& cIn) {
-    const std::size_t n = P.size(), size = n + kSimdPad;
-    for (int d = 0; d < D; ++d) {
-      x[d].resize(size);
-      v[d].resize(size);
+  /// With `eos`, also p / rho^2 and the sound speed (the full evaluation
+  /// reads them; the other passes do not).
+  void pack(const Particles<D>& P, const Murnaghan* eos, std::uint64_t order) {
+    n = P.size();
+    const std::size_t size = n + kSimdPad;
+    for (int d = 0; d < D; ++d) x[d] = P.x[d].data();
+    const bool full = order != layout || rho.size() != size;
+    if (full) {
+      for (int d = 0; d < D; ++d) v[d].resize(size);
+      for (auto* f : {&rho, &prho2, &c, &m, &fluid}) f->resize(size);
     }
-    for (auto* f : {&rho, &prho2, &c, &m, &fluid}) f->resize(size);
     const std::int32_t fluidKind = static_cast<std::int32_t>(Kind::Fluid);
-    // The EOS fields are current only right after they were computed.
-    const bool thermo = prho2In.size() == n && cIn.size() == n;
+    const std::size_t count = n;
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      for (int d = 0; d < D; ++d) {
-        x[d][i] = P.x[d][i];
-        v[d][i] = Real(P.v[d][i]);
+    for (std::size_t i = 0; i < count; ++i) {
+      for (int d = 0; d < D; ++d) v[d][i] = Real(P.v[d][i]);
+      const double r = P.rho[i];
+      rho[i] = Real(r);
+      if (eos) {
+        prho2[i] = Real(eos->pressure(r) / (r * r));
+        c[i] = Real(eos->soundSpeed(r));
       }
-      rho[i] = Real(P.rho[i]);
-      prho2[i] = thermo ? Real(prho2In[i]) : Real(0);
-      c[i] = thermo ? Real(cIn[i]) : Real(0);
-      m[i] = Real(P.mass[i]);
-      fluid[i] = P.kind[i] == fluidKind ? Real(1) : Real(0);
-    }
-    for (std::size_t i = n; i < size; ++i) {  // padding: far away, massless
-      for (int d = 0; d < D; ++d) {
-        x[d][i] = 1e30;
-        v[d][i] = 0;
+      if (full) {
+        m[i] = Real(P.mass[i]);
+        fluid[i] = P.kind[i] == fluidKind ? Real(1) : Real(0);
       }
-      rho[i] = 1;
-      prho2[i] = c[i] = m[i] = fluid[i] = 0;
     }
-    countFluidBefore(P, fluidBefore);
+    if (full) {
+      for (std::size_t i = n; i < size; ++i) {  // padding: massless, at rest
+        for (int d = 0; d < D; ++d) v[d][i] = 0;
+        rho[i] = 1;
+        prho2[i] = c[i] = m[i] = fluid[i] = 0;
+      }
+      countFluidBefore(P, fluidBefore);
+      layout = order;
+    }
   }
   std::size_t bytes() const {
-    return D * x[0].capacity() * sizeof(double) +
-           (D * v[0].capacity() + 5 * rho.capacity()) * sizeof(Real) +
+    return (D * v[0].capacity() + 5 * rho.capacity()) * sizeof(Real) +
            fluidBefore.capacity() * sizeof(std::uint32_t);
   }
   /// Whether the stencil of a cell holds any fluid particle: boundary
@@ -141,17 +168,21 @@ void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t cell
 #pragma omp simd
       for (int l = 0; l < kSimdPad; ++l) dst[k + l] = src[k + l];
   };
+  // The positions are the particles' own arrays, without padding: whole
+  // chunks up to their end, then one by one.
   auto copyRelative = [](Real* __restrict dst, const double* __restrict src, double o,
-                         std::size_t len) {
-    for (std::size_t k = 0; k < len; k += kSimdPad)
+                         std::size_t len, std::size_t avail) {
+    std::size_t k = 0;
+    for (; k < len && k + kSimdPad <= avail; k += kSimdPad)
 #pragma omp simd
       for (int l = 0; l < kSimdPad; ++l) dst[k + l] = Real(src[k + l] - o);
+    for (; k < len; ++k) dst[k] = Real(src[k] - o);
   };
   std::size_t n = 0;
   grid.forEachStencilRun(cell, kReach<D>, [&](std::uint32_t b, std::uint32_t e) {
     const std::size_t len = e - b;
     for (int d = 0; d < D; ++d) {
-      copyRelative(B.x[d].data() + n, P.x[d].data() + b, origin[d], len);
+      copyRelative(B.x[d].data() + n, P.x[d] + b, origin[d], len, P.n - b);
       copy(B.v[d].data() + n, P.v[d].data() + b, len);
     }
     copy(B.m.data() + n, P.m.data() + b, len);

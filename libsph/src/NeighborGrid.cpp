@@ -68,9 +68,11 @@ void CellGrid<D>::sort(const std::array<std::vector<double>, D>& x,
   for (std::int64_t c = 0; c < ncells_; ++c) start_[c + 1] += start_[c];
   order.resize(n);
   // Scatter in particle order: stable, so the order inside a cell is kept.
-  std::vector<std::uint32_t>& next = scratchNext_;
-  next.assign(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) order[next[cellIds_[i]]++] = static_cast<std::uint32_t>(i);
+  // start_[c] serves as cell c's cursor, which ends at its end, the next
+  // cell's start: shifting by one restores the starts.
+  for (std::size_t i = 0; i < n; ++i) order[start_[cellIds_[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::int64_t c = ncells_; c > 0; --c) start_[c] = start_[c - 1];
+  start_[0] = 0;
   active_.clear();
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t c = cellIds_[order[k]];

@@ -1,5 +1,6 @@
 #include "Ordering.hpp"
 
+#include <bit>
 #include <type_traits>
 
 namespace sph::detail {
@@ -9,6 +10,15 @@ void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s,
                    std::size_t& lostFluid, std::size_t& lostBoundary, LostParticle& last,
                    double t) {
   const std::size_t n = P.size();
+  // Nearly always none has left: count them in parallel first.
+  std::size_t outside = 0;
+#pragma omp parallel for schedule(static) reduction(+ : outside)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::array<double, D> pos;
+    for (int d = 0; d < D; ++d) pos[d] = P.x[d][i];
+    if (grid.cellOf(pos) < 0) ++outside;
+  }
+  if (outside == 0) return;
   std::size_t keep = 0;
   std::vector<std::uint32_t>& order = s.order;
   order.clear();
@@ -50,12 +60,21 @@ void sortByCell(Particles<D>& P, CellGrid<D>& grid, OrderingScratch& s) {
   };
   P.forEachField([&](auto& f) {
     using T = typename std::decay_t<decltype(f)>::value_type;
-    if constexpr (std::is_same_v<T, double>)
+    if constexpr (std::is_same_v<T, double>) {
+      for (int d = 0; d < D; ++d)
+        if (&f == &P.a[d]) return;  // not carried: the next evaluation sets it
       permute(f, s.f64);
-    else if constexpr (std::is_same_v<T, std::int64_t>)
-      permute(f, s.i64);
-    else
+    } else if constexpr (std::is_same_v<T, std::int64_t>) {
+      // Through the double scratch bit for bit: one scratch array fewer.
+      std::vector<double>& tmp = s.f64;
+      tmp.resize(n);
+#pragma omp parallel for schedule(static)
+      for (std::size_t k = 0; k < n; ++k) tmp[k] = std::bit_cast<double>(f[order[k]]);
+#pragma omp parallel for schedule(static)
+      for (std::size_t k = 0; k < n; ++k) f[k] = std::bit_cast<std::int64_t>(tmp[k]);
+    } else {
       permute(f, s.i32);
+    }
   });
 }
 

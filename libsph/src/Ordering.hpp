@@ -14,11 +14,10 @@ namespace sph::detail {
 /// Scratch arrays the ordering reuses between steps.
 struct OrderingScratch {
   std::vector<std::uint32_t> order;
-  std::vector<double> f64;
-  std::vector<std::int64_t> i64;
+  std::vector<double> f64;  // also carries the 64-bit integers, bit for bit
   std::vector<std::int32_t> i32;
   std::size_t bytes() const {
-    return order.capacity() * 4 + f64.capacity() * 8 + i64.capacity() * 8 + i32.capacity() * 4;
+    return order.capacity() * 4 + f64.capacity() * 8 + i32.capacity() * 4;
   }
 };
 
@@ -30,7 +29,9 @@ void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s,
                    std::size_t& lostFluid, std::size_t& lostBoundary, LostParticle& last, double t);
 
 /// Sorts every field of the particles by cell (the grid's counting sort;
-/// stable, so equal cells keep their order).
+/// stable, so equal cells keep their order), except the accelerations,
+/// which the rate evaluation that follows every sort sets. The double
+/// scratch s.f64 is left with one entry per particle.
 template <int D>
 void sortByCell(Particles<D>& P, CellGrid<D>& grid, OrderingScratch& s);
 

@@ -26,14 +26,14 @@ PairConsts consts(const PassParams& p) {
 template <int D>
 class Passes final : public PairPasses<D> {
  public:
-  void pack(const Particles<D>& P, const std::vector<double>& prho2,
-            const std::vector<double>& c) override {
-    packed_.pack(P, prho2, c);
+  void pack(const Particles<D>& P, const Murnaghan* eos, std::uint64_t layout) override {
+    packed_.pack(P, eos, layout);
   }
 
-  RateMaxima rates(Particles<D>& pts, const CellGrid<D>& grid, const std::vector<double>& cs,
-                   const PassParams& prm, std::array<std::vector<double>, D>& fpress,
+  RateMaxima rates(Particles<D>& pts, const CellGrid<D>& grid, const PassParams& prm,
+                   std::array<std::vector<double>, D>& fpress,
                    std::array<std::vector<double>, D>& fvisc) override {
+    const Murnaghan& eos = prm.eos;
     const PairConsts pc = consts(prm);
     const bool diffuse = prm.diffuse;
     const auto& g = prm.g;
@@ -46,14 +46,19 @@ class Passes final : public PairPasses<D> {
         NeighborBuffer<D>& B = buffer();
         forEachCell<D>(grid, [&](std::int64_t cell, std::uint32_t b, std::uint32_t e) {
           if (packed_.fluidBefore[e] == packed_.fluidBefore[b] && !packed_.fluidNear(grid, cell)) {
-            for (std::uint32_t i = b; i < e; ++i) pts.drho[i] = 0.0;  // dry boundary
+            for (std::uint32_t i = b; i < e; ++i) {  // dry boundary
+              pts.drho[i] = 0.0;
+              for (int d = 0; d < D; ++d) pts.a[d][i] = 0.0;
+            }
             return;
           }
           const auto origin = originOf(pts, b);
           fillBuffer(B, grid, cell, packed_, origin.data(), true);
           for (std::uint32_t i = b; i < e; ++i) {
             const Target<D> ti = target(pts, packed_, i, origin.data());
-            cmax = std::max(cmax, cs[i]);
+            cmax = std::max(cmax, eos.soundSpeed(pts.rho[i]));
+            if (!pts.isFluid(i))
+              for (int d = 0; d < D; ++d) pts.a[d][i] = 0.0;
             if (pts.isStructure(i)) {
               double ap[D], av[D];
               Real g2;

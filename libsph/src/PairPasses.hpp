@@ -10,7 +10,9 @@
 /// (SPH_PASSES_ISA) and hides its buffers behind this interface.
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
+#include <sph/Eos.hpp>
 #include <sph/NeighborGrid.hpp>
 #include <sph/Params.hpp>
 #include <sph/Particles.hpp>
@@ -31,6 +33,7 @@ inline constexpr int kReach = D == 2 ? 1 : 2;
 /// dynamic viscosity, diff = 2 delta h c0, kH = rho0 / c0^2.
 struct PassParams {
   KernelType kernel = KernelType::WendlandC2;
+  Murnaghan eos;
   double h = 0, eta2 = 0, supp2 = 0, q1 = 0, q2 = 0, visc2 = 0, bvisc = 0, diff = 0, kH = 0;
   std::array<double, 3> g{};
   bool diffuse = false;  ///< density diffusion on (numerics.density_diffusion > 0)
@@ -48,17 +51,17 @@ class PairPasses {
  public:
   virtual ~PairPasses() = default;
   /// Copies the fields the passes read from the particles (sorted by
-  /// cell). prho2 and c (p / rho^2 and the sound speed) are packed when
-  /// they have one entry per particle, zeros otherwise (a pass that does
-  /// not read them).
-  virtual void pack(const Particles<D>& P, const std::vector<double>& prho2,
-                    const std::vector<double>& c) = 0;
+  /// cell): with `eos` also p / rho^2 and the sound speed, which only the
+  /// full evaluation reads. `layout` numbers the particles' order: the
+  /// fields that change only with it (mass, kind) are copied again when it
+  /// differs from the last pack's.
+  virtual void pack(const Particles<D>& P, const Murnaghan* eos, std::uint64_t layout) = 0;
   /// The full evaluation over the packed fields: accelerations (gravity
-  /// included) and density rates into P, the fluid's forces on the
-  /// structure particles into fpress and fvisc (zero on entry); c is the
-  /// packed sound speed in double.
-  virtual RateMaxima rates(Particles<D>& P, const CellGrid<D>& grid, const std::vector<double>& c,
-                           const PassParams& prm, std::array<std::vector<double>, D>& fpress,
+  /// included; zero for boundary particles) and density rates into P, the
+  /// fluid's forces on the structure particles into fpress and fvisc (zero
+  /// on entry).
+  virtual RateMaxima rates(Particles<D>& P, const CellGrid<D>& grid, const PassParams& prm,
+                           std::array<std::vector<double>, D>& fpress,
                            std::array<std::vector<double>, D>& fvisc) = 0;
   /// Continuity only: P.drho.
   virtual void density(Particles<D>& P, const CellGrid<D>& grid, const PassParams& prm) = 0;

@@ -38,16 +38,18 @@ class Lap {
 
 template <int D>
 struct Simulation<D>::Impl {
-  std::vector<double> p, prho2, c;        // per particle, from the EOS
-  std::vector<double> drhoLeft;           // continuity rate at the start of the step
   std::unique_ptr<PairPasses<D>> passes;  // the pair loops, for this CPU
   PassParams pass;                        // their constants
-  OrderingScratch ordering;               // its f64 also takes the Shepard output
+  // Its f64 holds, from the sort to the density correction, the continuity
+  // rate at the start of the step, then the Shepard filter's output.
+  OrderingScratch ordering;
   std::unique_ptr<BoundaryModel<D>> boundary;
+  std::uint64_t layout = 0;  // numbers the particles' order (PairPasses::pack)
 
-  static PassParams passParams(const CaseParams& prm, double h, double c0) {
+  static PassParams passParams(const CaseParams& prm, const Murnaghan& eos, double h, double c0) {
     PassParams pp;
     pp.kernel = prm.numerics.kernel;
+    pp.eos = eos;
     pp.h = h;
     pp.eta2 = 0.01 * h * h;
     pp.supp2 = 4.0 * h * h;
@@ -87,8 +89,10 @@ void Simulation<D>::init() {
   h_ = params_.numerics.h_factor * params_.numerics.spacing;
   impl_->boundary = BoundaryModel<D>::make(params_, h_, eos_.rho0);
   impl_->passes = makePairPasses<D>();
-  impl_->pass = Impl::passParams(params_, h_, eos_.c0());
+  impl_->pass = Impl::passParams(params_, eos_, h_, eos_.c0());
   if (pts_.size() == 0) throw Error("simulation: the case creates no particles");
+  // The particles were built by appending: give back the growth reserve.
+  pts_.forEachField([](auto& f) { f.shrink_to_fit(); });
   domain_ = params_.domain ? *params_.domain : defaultDomain<D>(pts_, h_);
   grid_ = CellGrid<D>(domain_, 2.0 * h_ / kReach<D>);
   for (std::size_t i = 0; i < pts_.size(); ++i) {
@@ -108,6 +112,7 @@ void Simulation<D>::init() {
 
 template <int D>
 void Simulation<D>::updateGates() {
+  if (params_.gates.empty()) return;
   for (std::size_t i = 0; i < pts_.size(); ++i) {
     const std::int32_t g = pts_.group[i];
     if (g < 0 || pts_.kind[i] != static_cast<std::int32_t>(Kind::Wall)) continue;
@@ -133,25 +138,18 @@ void Simulation<D>::computeRates() {
   applyBoundaryModel();
   Impl& I = *impl_;
   const std::size_t n = pts_.size();
-  std::optional<Lap> lap(std::in_place, times_.eos);
-  I.p.resize(n);
-  I.prho2.resize(n);
-  I.c.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double rho = pts_.rho[i];
-    I.p[i] = eos_.pressure(rho);
-    I.prho2[i] = I.p[i] / (rho * rho);
-    I.c[i] = eos_.soundSpeed(rho);
-  }
-  for (int d = 0; d < D; ++d) {  // zero except where a structure particle sees fluid
-    fpress_[d].assign(n, 0.0);
-    fvisc_[d].assign(n, 0.0);
-  }
-  lap.emplace(times_.pack);
-  I.passes->pack(pts_, I.prho2, I.c);
+  std::optional<Lap> lap(std::in_place, times_.pack);
+  I.passes->pack(pts_, &eos_, I.layout);
   lap.emplace(times_.rates);
-  const RateMaxima r = I.passes->rates(pts_, grid_, I.c, I.pass, fpress_, fvisc_);
+  // Zero except where a structure particle sees fluid; none without one.
+  const bool structures = std::any_of(pts_.kind.begin(), pts_.kind.end(), [](std::int32_t k) {
+    return k == static_cast<std::int32_t>(Kind::Structure);
+  });
+  for (int d = 0; d < D; ++d) {
+    fpress_[d].assign(structures ? n : 0, 0.0);
+    fvisc_[d].assign(structures ? n : 0, 0.0);
+  }
+  const RateMaxima r = I.passes->rates(pts_, grid_, I.pass, fpress_, fvisc_);
   lap.reset();
   limits_ = timeStepLimits(params_, h_, r.cmax, r.mumax, r.amax2);
   const double dp = params_.numerics.spacing;
@@ -167,7 +165,7 @@ void Simulation<D>::computeDensityRates() {
   Impl& I = *impl_;
   {
     const Lap lap(times_.pack);
-    I.passes->pack(pts_, I.prho2, I.c);
+    I.passes->pack(pts_, nullptr, I.layout);
   }
   const Lap lap(times_.density);
   I.passes->density(pts_, grid_, I.pass);
@@ -178,7 +176,7 @@ void Simulation<D>::applyShepardFilter() {
   Impl& I = *impl_;
   {
     const Lap lap(times_.pack);
-    I.passes->pack(pts_, I.prho2, I.c);
+    I.passes->pack(pts_, nullptr, I.layout);
   }
   const Lap lap(times_.shepard);
   std::vector<double>& out = I.ordering.f64;
@@ -267,19 +265,20 @@ void Simulation<D>::endStep() {
     const Lap lap(times_.order);
     removeOutside(pts_, grid_, I.ordering, lost_fluid_, lost_boundary_, lastLost_, t_);
     sortByCell(pts_, grid_, I.ordering);
+    ++I.layout;
   }
   // 4. Forces at x^{n+1} with rho*, and the continuity rate at x^{n+1};
   //    the density is then corrected to the trapezoidal rule (second order).
-  {
-    const Lap lap(times_.integrate);
-    I.drhoLeft.assign(pts_.drho.begin(), pts_.drho.end());
-  }
+  //    The rate at the start of the step moves to the scratch (the
+  //    evaluation sets every particle's drho).
+  std::vector<double>& drhoLeft = I.ordering.f64;
+  pts_.drho.swap(drhoLeft);
   computeRates();
   const std::size_t m = pts_.size();
   std::optional<Lap> lap(std::in_place, times_.integrate);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < m; ++i) {
-    const double r = pts_.rho[i] + half * (pts_.drho[i] - I.drhoLeft[i]);
+    const double r = pts_.rho[i] + half * (pts_.drho[i] - drhoLeft[i]);
     if (pts_.isFluid(i)) {
       pts_.rho[i] = r;
       // 5. Kick: v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}.
@@ -346,6 +345,7 @@ void Simulation<D>::restoreState(const State& s) {
   requirePhase(Phase::Ready, "restoreState");
   pts_ = s.particles;
   grid_ = s.grid;
+  ++impl_->layout;
   t_ = s.t;
   nsteps_ = s.steps;
   limits_ = s.limits;
@@ -363,8 +363,8 @@ template <int D>
 std::size_t Simulation<D>::bytes() const {
   std::size_t b = pts_.bytes() + grid_.bytes();
   const Impl& I = *impl_;
-  b += I.passes->bytes() + I.drhoLeft.capacity() * sizeof(double);
-  b += (I.p.capacity() + I.prho2.capacity() + I.c.capacity()) * sizeof(double);
+  b += I.passes->bytes();
+  for (int d = 0; d < D; ++d) b += (fpress_[d].capacity() + fvisc_[d].capacity()) * sizeof(double);
   b += I.ordering.bytes() + I.boundary->bytes();
   return b;
 }

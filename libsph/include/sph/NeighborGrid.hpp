@@ -97,9 +97,7 @@ class CellGrid {
   }
 
   std::size_t bytes() const {
-    return (start_.capacity() + cellIds_.capacity() + scratchNext_.capacity() +
-            active_.capacity()) *
-           sizeof(std::uint32_t);
+    return (start_.capacity() + cellIds_.capacity() + active_.capacity()) * sizeof(std::uint32_t);
   }
 
  private:
@@ -109,7 +107,6 @@ class CellGrid {
   std::int64_t ncells_ = 0;
   std::vector<std::uint32_t> start_;    // ncells + 1
   std::vector<std::uint32_t> cellIds_;  // scratch: cell of each particle
-  std::vector<std::uint32_t> scratchNext_;
   std::vector<std::uint32_t> active_;
 };
 

@@ -61,15 +61,12 @@ struct Diagnostics {
 struct StepTimes {
   double order = 0;      ///< removing particles that left the domain; sorting by cell
   double boundary = 0;   ///< the boundary model's densities (mDBC; nothing for dynamic)
-  double eos = 0;        ///< pressure and sound speed from the density
-  double pack = 0;       ///< packing the fields the pair passes read
+  double pack = 0;       ///< packing the fields the pair passes read (with the EOS)
   double density = 0;    ///< the continuity pass at the start of the step
   double rates = 0;      ///< the full evaluation (forces, continuity)
   double shepard = 0;    ///< the Shepard filter's pass
   double integrate = 0;  ///< kicks, drift, density correction, gates
-  double total() const {
-    return order + boundary + eos + pack + density + rates + shepard + integrate;
-  }
+  double total() const { return order + boundary + pack + density + rates + shepard + integrate; }
 };
 
 namespace detail {
@@ -198,9 +195,9 @@ class Simulation {
 
   /// Fluid forces on the structure particles (kind Structure) from the last
   /// rate evaluation, indexed like particles() and zero for the others
-  /// [N; N/m in 2D]: the pressure part, and the viscous part (artificial
-  /// plus laminar). Each is minus the sum of the pair forces the particle
-  /// exerts on its fluid neighbours (Newton's third law, term by term).
+  /// [N; N/m in 2D]; empty when no particle is of kind Structure: the
+  /// pressure part, and the viscous part (artificial plus laminar). Each is minus the sum of the
+  /// pair forces the particle exerts on its fluid neighbours (Newton's third law, term by term).
   const std::array<std::vector<double>, D>& structurePressureForce() const { return fpress_; }
   const std::array<std::vector<double>, D>& structureViscousForce() const { return fvisc_; }
 
