@@ -151,14 +151,20 @@ struct Packed {
   }
 };
 
-/// Copies the stencil of `cell` into the buffer, positions relative to
-/// `origin`, and pads it to a multiple of kSimdPad with massless far-away
-/// entries. Runs are short (a few cells), so each field is copied in whole
-/// kSimdPad-wide chunks (one vector move each); what a chunk writes past a
-/// run's end is overwritten by the next run.
+/// The buffer fields a pass reads besides the positions.
+struct BufferFields {
+  bool v = true, fluid = true, rho = true, thermo = true;  // thermo: p / rho^2 and c
+};
+
+/// Copies the stencil of `cell` into the buffer (the fields `f` names and
+/// the positions, relative to `origin`), and pads it to a multiple of
+/// kSimdPad with massless far-away entries. Runs are short (a few cells),
+/// so each field is copied in whole kSimdPad-wide chunks (one vector move
+/// each); what a chunk writes past a run's end is overwritten by the next
+/// run, and the padding too is written a whole chunk at a time.
 template <int D>
 void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t cell,
-                const Packed<D>& P, const double* origin, bool thermo) {
+                const Packed<D>& P, const double* origin, BufferFields f) {
   std::size_t total = 0;
   grid.forEachStencilRun(cell, kReach<D>,
                          [&](std::uint32_t b, std::uint32_t e) { total += e - b; });
@@ -183,27 +189,34 @@ void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t cell
     const std::size_t len = e - b;
     for (int d = 0; d < D; ++d) {
       copyRelative(B.x[d].data() + n, P.x[d] + b, origin[d], len, P.n - b);
-      copy(B.v[d].data() + n, P.v[d].data() + b, len);
+      if (f.v) copy(B.v[d].data() + n, P.v[d].data() + b, len);
     }
     copy(B.m.data() + n, P.m.data() + b, len);
-    copy(B.fluid.data() + n, P.fluid.data() + b, len);
-    copy(B.rho.data() + n, P.rho.data() + b, len);
-    if (thermo) {
+    if (f.fluid) copy(B.fluid.data() + n, P.fluid.data() + b, len);
+    if (f.rho) copy(B.rho.data() + n, P.rho.data() + b, len);
+    if (f.thermo) {
       copy(B.prho2.data() + n, P.prho2.data() + b, len);
       copy(B.c.data() + n, P.c.data() + b, len);
     }
     n += len;
   });
-  const std::size_t padded = (n + kSimdPad - 1) / kSimdPad * kSimdPad;
-  for (std::size_t k = n; k < padded; ++k) {
-    for (int d = 0; d < D; ++d) {
-      B.x[d][k] = kFar;
-      B.v[d][k] = 0;
-    }
-    B.rho[k] = 1;
-    B.prho2[k] = B.c[k] = B.m[k] = B.fluid[k] = 0;
+  auto pad = [n](std::vector<Real>& field, Real value) {
+    Real* __restrict dst = field.data() + n;
+#pragma omp simd
+    for (int l = 0; l < kSimdPad; ++l) dst[l] = value;
+  };
+  for (int d = 0; d < D; ++d) {
+    pad(B.x[d], kFar);
+    if (f.v) pad(B.v[d], 0);
   }
-  B.n = padded;
+  pad(B.m, 0);
+  if (f.fluid) pad(B.fluid, 0);
+  if (f.rho) pad(B.rho, 1);
+  if (f.thermo) {
+    pad(B.prho2, 0);
+    pad(B.c, 0);
+  }
+  B.n = (n + kSimdPad - 1) / kSimdPad * kSimdPad;
 }
 
 template <int D, class Fn>

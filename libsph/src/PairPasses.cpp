@@ -53,7 +53,7 @@ class Passes final : public PairPasses<D> {
             return;
           }
           const auto origin = originOf(pts, b);
-          fillBuffer(B, grid, cell, packed_, origin.data(), true);
+          fillBuffer(B, grid, cell, packed_, origin.data(), BufferFields{});
           for (std::uint32_t i = b; i < e; ++i) {
             const Target<D> ti = target(pts, packed_, i, origin.data());
             cmax = std::max(cmax, eos.soundSpeed(pts.rho[i]));
@@ -111,7 +111,8 @@ class Passes final : public PairPasses<D> {
             return;
           }
           const auto origin = originOf(pts, b);
-          fillBuffer(B, grid, cell, packed_, origin.data(), false);
+          // Continuity reads the densities for the diffusion term only.
+          fillBuffer(B, grid, cell, packed_, origin.data(), {true, true, diffuse, false});
           for (std::uint32_t i = b; i < e; ++i) {
             const Target<D> ti = target(pts, packed_, i, origin.data());
             if (!pts.isFluid(i))
@@ -137,7 +138,7 @@ class Passes final : public PairPasses<D> {
         forEachCell<D>(grid, [&](std::int64_t cell, std::uint32_t b, std::uint32_t e) {
           if (packed_.fluidBefore[e] == packed_.fluidBefore[b]) return;  // no fluid to filter
           const auto origin = originOf(pts, b);
-          fillBuffer(B, grid, cell, packed_, origin.data(), false);
+          fillBuffer(B, grid, cell, packed_, origin.data(), {false, false, true, false});
           for (std::uint32_t i = b; i < e; ++i)
             if (pts.isFluid(i))
               out[i] = shepardDensity<D>(kern, pc, B, target(pts, packed_, i, origin.data()));
