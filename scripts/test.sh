@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Builds sphfsi (warnings as errors) and runs the whole test suite: unit,
 # integration and validation (CTest labels), in the -march=native build;
-# then builds it for a generic x86-64 CPU (build-portable/) and runs the
-# unit and command-line tests there too, so that neither build's results
-# hinge on the instruction set. (The portable build's pair loops are about
-# 5x slower: its validation figures are measured by hand and written on the
-# validation pages, docs/validation/.) Then the unit and integration tests
+# then builds it for a generic x86-64 CPU (build-portable/), whose pair
+# loops are compiled for AVX-512, AVX2 and SSE2 and picked at run time
+# (docs/performance.md), and runs the unit and command-line tests there
+# too, once with the variant this CPU takes and the unit tests again with
+# the SSE2 one (SPHFSI_ISA=sse2), so that no build's results hinge on the
+# instruction set. Then the unit and integration tests
 # again, built with AddressSanitizer and UBSan (build-asan/; leaks count),
 # and a short run of the fuzz targets (build-fuzz/, clang): docs/testing.md.
 # Also checks the formatting. Prints each stage's wall time as it ends.
@@ -27,6 +28,7 @@ BUILD_DIR=build-portable NATIVE=OFF TARGET=unit_integration_tests \
 stage "portable build"
 (cd build-portable && ctest --output-on-failure -j2 --timeout 600 -L unit)
 (cd build-portable && ctest --output-on-failure -j2 --timeout 600 -R '^(cli|Cli)\.')
+(cd build-portable && SPHFSI_ISA=sse2 ctest --output-on-failure -j2 --timeout 600 -L unit)
 stage "portable build's tests"
 # The sanitizer build (only what the unit and integration labels run) and
 # its tests: every unit test, and the integration tests of the command's

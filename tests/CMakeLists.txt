@@ -16,7 +16,8 @@ add_executable(sph_unit_tests
   unit/test_casefile_errors.cpp
   unit/test_case_schema.cpp
   unit/test_simulation.cpp
-  unit/test_pair_terms.cpp)
+  unit/test_pair_terms.cpp
+  unit/test_pair_passes.cpp)
 target_link_libraries(sph_unit_tests PRIVATE sphfsi_options sph::sph sphfsi_case GTest::gtest_main)
 # The pair-term tests include libsph's internal headers.
 target_include_directories(sph_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/libsph/src)

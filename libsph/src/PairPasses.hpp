@@ -16,6 +16,7 @@
 #include <sph/NeighborGrid.hpp>
 #include <sph/Params.hpp>
 #include <sph/Particles.hpp>
+#include <string>
 #include <vector>
 
 namespace sph::detail {
@@ -81,5 +82,11 @@ std::unique_ptr<PairPasses<D>> makePairPasses();
 /// The instruction set makePairPasses() picks ("avx512", "avx2", "sse2";
 /// "native" in a -march=native build).
 const char* pairPassesIsa();
+
+/// The variants this build has and this CPU runs, widest first, and one
+/// of them by name (the tests compare them).
+std::vector<std::string> pairPassesIsas();
+template <int D>
+std::unique_ptr<PairPasses<D>> makePairPasses(const std::string& isa);
 
 }  // namespace sph::detail

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <sph/Error.hpp>
 #include <string>
+#include <vector>
 
 #include "PairPasses.hpp"
 
@@ -52,7 +53,7 @@ bool cpuRuns(const std::string& isa) {
 constexpr const char* kVariants[] = {"avx512", "avx2", "sse2"};
 #else
 constexpr const char* kVariants[] = {SPH_PASSES_ONE_NAME};
-bool cpuRuns(const std::string&) { return true; }
+bool cpuRuns(const std::string& isa) { return isa == kVariants[0]; }
 #endif
 
 std::string pick() {
@@ -86,19 +87,35 @@ const std::string& chosen() {
 
 const char* pairPassesIsa() { return chosen().c_str(); }
 
+std::vector<std::string> pairPassesIsas() {
+  std::vector<std::string> all;
+  for (const char* v : kVariants)
+    if (cpuRuns(v)) all.emplace_back(v);
+  return all;
+}
+
 template <int D>
-std::unique_ptr<PairPasses<D>> makePairPasses() {
-  const std::string& isa = chosen();
+std::unique_ptr<PairPasses<D>> makePairPasses(const std::string& isa) {
+  bool known = false;
+  for (const char* v : kVariants) known = known || isa == v;
+  if (!known) throw Error("pair passes: this build has no " + isa + " variant");
+  if (!cpuRuns(isa)) throw Error("pair passes: this CPU does not run " + isa + " instructions");
 #if SPH_PASSES_MULTI
   if (isa == "avx512") return avx512::make<D>();
   if (isa == "avx2") return avx2::make<D>();
   return sse2::make<D>();
 #else
-  (void)isa;
   return build::make<D>();
 #endif
 }
+
+template <int D>
+std::unique_ptr<PairPasses<D>> makePairPasses() {
+  return makePairPasses<D>(chosen());
+}
 template std::unique_ptr<PairPasses<2>> makePairPasses<2>();
 template std::unique_ptr<PairPasses<3>> makePairPasses<3>();
+template std::unique_ptr<PairPasses<2>> makePairPasses<2>(const std::string&);
+template std::unique_ptr<PairPasses<3>> makePairPasses<3>(const std::string&);
 
 }  // namespace sph::detail

@@ -1,0 +1,88 @@
+// The pair passes' variants (libsph/src/PairPasses.hpp): every instruction
+// set this build has and this CPU runs gives the same rates, to the float
+// round-off of the pair loops.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sph/Error.hpp>
+#include <sph/Simulation.hpp>
+
+#include "PairPasses.hpp"
+#include "TestUtil.hpp"
+
+namespace {
+
+using sph::detail::PairPasses;
+
+template <int D>
+void variantsAgree(sph::KernelType kernel) {
+  // A jittered cloud with walls and random velocities, sorted by the
+  // simulation's construction (every pass reads sorted particles).
+  const sph::CaseParams prm = sphtest::params(D, 0.05, kernel);
+  const sph::Simulation<D> sim(prm, sphtest::cloud<D>(D == 2 ? 24 : 10, 0.05, 3, true));
+  sph::detail::PassParams pp;
+  const double h = sim.h(), c0 = sim.eos().c0();
+  pp.kernel = kernel;
+  pp.eos = sim.eos();
+  pp.h = h;
+  pp.eta2 = 0.01 * h * h;
+  pp.supp2 = 4.0 * h * h;
+  pp.q1 = 0.1;
+  pp.q2 = 1.0;
+  pp.visc2 = 2e-3;
+  pp.bvisc = 1.0;
+  pp.diff = 2.0 * 0.1 * h * c0;
+  pp.kH = 1000.0 / (c0 * c0);
+  pp.diffuse = true;
+  const std::vector<std::string> isas = sph::detail::pairPassesIsas();
+  ASSERT_FALSE(isas.empty());
+  struct Rates {
+    std::array<std::vector<double>, D> a;
+    std::vector<double> full, continuity;  // drho of the full evaluation, of the continuity pass
+  };
+  std::vector<Rates> out;
+  for (const std::string& isa : isas) {
+    sph::Particles<D> P = sim.particles();
+    const auto passes = sph::detail::makePairPasses<D>(isa);
+    std::array<std::vector<double>, D> fp, fv;
+    passes->pack(P, &pp.eos, 1);
+    passes->rates(P, sim.grid(), pp, fp, fv);
+    Rates r{P.a, P.drho, {}};
+    passes->pack(P, nullptr, 1);  // the same order: velocities and densities only
+    passes->density(P, sim.grid(), pp);
+    r.continuity = P.drho;
+    out.push_back(std::move(r));
+  }
+  // Against the scale of each field (its largest value): the loops sum
+  // 50-300 float terms in an order that depends on the vector width, so
+  // the variants agree to ~1e-5 of it (float eps 6e-8 times the terms).
+  auto agree = [&](const std::vector<double>& ref, const std::vector<double>& got,
+                   const std::string& what) {
+    double scale = 0.0;
+    for (double x : ref) scale = std::max(scale, std::abs(x));
+    ASSERT_GT(scale, 0.0) << what;
+    ASSERT_EQ(got.size(), ref.size()) << what;
+    for (std::size_t i = 0; i < ref.size(); ++i)
+      ASSERT_NEAR(got[i], ref[i], 1e-5 * scale) << what << ", particle " << i;
+  };
+  for (std::size_t k = 1; k < out.size(); ++k) {
+    for (int d = 0; d < D; ++d) agree(out[0].a[d], out[k].a[d], isas[k] + " acceleration");
+    agree(out[0].full, out[k].full, isas[k] + " density rate");
+    agree(out[0].continuity, out[k].continuity, isas[k] + " continuity pass");
+  }
+  // Each pass must have done something: a plain copy would agree too.
+  for (int d = 0; d < D; ++d)
+    EXPECT_NE(out[0].a[d], sim.particles().a[d]) << "the accelerations were not evaluated";
+}
+
+TEST(PairPasses, EveryVariantGivesTheSameRates2D) { variantsAgree<2>(sph::KernelType::WendlandC2); }
+TEST(PairPasses, EveryVariantGivesTheSameRates3D) {
+  variantsAgree<3>(sph::KernelType::CubicSpline);
+}
+
+TEST(PairPasses, AnUnknownVariantIsRefused) {
+  EXPECT_THROW(sph::detail::makePairPasses<2>("avx9"), sph::Error);
+}
+
+}  // namespace
