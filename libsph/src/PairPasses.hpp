@@ -40,6 +40,9 @@ struct PassParams {
   bool diffuse = false;  ///< density diffusion on (numerics.density_diffusion > 0)
 };
 
+/// The case's constants for smoothing length h.
+PassParams passParams(const CaseParams& prm, const Murnaghan& eos, double h);
+
 /// What the full evaluation returns for the time-step limits and the
 /// penetration check.
 struct RateMaxima {

@@ -85,6 +85,25 @@ const std::string& chosen() {
 
 }  // namespace
 
+PassParams passParams(const CaseParams& prm, const Murnaghan& eos, double h) {
+  const double c0 = eos.c0();
+  PassParams pp;
+  pp.kernel = prm.numerics.kernel;
+  pp.eos = eos;
+  pp.h = h;
+  pp.eta2 = 0.01 * h * h;
+  pp.supp2 = 4.0 * h * h;
+  pp.q1 = prm.fluid.q1;
+  pp.q2 = prm.fluid.q2;
+  pp.visc2 = 2.0 * prm.fluid.viscosity;
+  pp.bvisc = prm.fluid.boundary_viscosity;
+  pp.diff = 2.0 * prm.numerics.density_diffusion * h * c0;
+  pp.kH = prm.fluid.rho0 / (c0 * c0);
+  pp.g = prm.gravityVector();
+  pp.diffuse = prm.numerics.density_diffusion > 0.0;
+  return pp;
+}
+
 const char* pairPassesIsa() { return chosen().c_str(); }
 
 std::vector<std::string> pairPassesIsas() {

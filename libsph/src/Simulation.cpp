@@ -45,24 +45,6 @@ struct Simulation<D>::Impl {
   OrderingScratch ordering;
   std::unique_ptr<BoundaryModel<D>> boundary;
   std::uint64_t layout = 0;  // numbers the particles' order (PairPasses::pack)
-
-  static PassParams passParams(const CaseParams& prm, const Murnaghan& eos, double h, double c0) {
-    PassParams pp;
-    pp.kernel = prm.numerics.kernel;
-    pp.eos = eos;
-    pp.h = h;
-    pp.eta2 = 0.01 * h * h;
-    pp.supp2 = 4.0 * h * h;
-    pp.q1 = prm.fluid.q1;
-    pp.q2 = prm.fluid.q2;
-    pp.visc2 = 2.0 * prm.fluid.viscosity;
-    pp.bvisc = prm.fluid.boundary_viscosity;
-    pp.diff = 2.0 * prm.numerics.density_diffusion * h * c0;
-    pp.kH = prm.fluid.rho0 / (c0 * c0);
-    pp.g = prm.gravityVector();
-    pp.diffuse = prm.numerics.density_diffusion > 0.0;
-    return pp;
-  }
 };
 
 template <int D>
@@ -89,7 +71,7 @@ void Simulation<D>::init() {
   h_ = params_.numerics.h_factor * params_.numerics.spacing;
   impl_->boundary = BoundaryModel<D>::make(params_, h_, eos_.rho0);
   impl_->passes = makePairPasses<D>();
-  impl_->pass = Impl::passParams(params_, eos_, h_, eos_.c0());
+  impl_->pass = passParams(params_, eos_, h_);
   if (pts_.size() == 0) throw Error("simulation: the case creates no particles");
   // The particles were built by appending: give back the growth reserve.
   pts_.forEachField([](auto& f) { f.shrink_to_fit(); });

@@ -19,22 +19,14 @@ template <int D>
 void variantsAgree(sph::KernelType kernel) {
   // A jittered cloud with walls and random velocities, sorted by the
   // simulation's construction (every pass reads sorted particles).
-  const sph::CaseParams prm = sphtest::params(D, 0.05, kernel);
+  sph::CaseParams prm = sphtest::params(D, 0.05, kernel);
+  prm.fluid.q1 = 0.1;
+  prm.fluid.q2 = 1.0;
+  prm.fluid.viscosity = 1e-3;
+  prm.fluid.boundary_viscosity = 1.0;
+  prm.numerics.density_diffusion = 0.1;
   const sph::Simulation<D> sim(prm, sphtest::cloud<D>(D == 2 ? 24 : 10, 0.05, 3, true));
-  sph::detail::PassParams pp;
-  const double h = sim.h(), c0 = sim.eos().c0();
-  pp.kernel = kernel;
-  pp.eos = sim.eos();
-  pp.h = h;
-  pp.eta2 = 0.01 * h * h;
-  pp.supp2 = 4.0 * h * h;
-  pp.q1 = 0.1;
-  pp.q2 = 1.0;
-  pp.visc2 = 2e-3;
-  pp.bvisc = 1.0;
-  pp.diff = 2.0 * 0.1 * h * c0;
-  pp.kH = 1000.0 / (c0 * c0);
-  pp.diffuse = true;
+  const sph::detail::PassParams pp = sph::detail::passParams(prm, sim.eos(), sim.h());
   const std::vector<std::string> isas = sph::detail::pairPassesIsas();
   ASSERT_FALSE(isas.empty());
   struct Rates {
@@ -44,6 +36,7 @@ void variantsAgree(sph::KernelType kernel) {
   std::vector<Rates> out;
   for (const std::string& isa : isas) {
     sph::Particles<D> P = sim.particles();
+    for (auto& a : P.a) std::fill(a.begin(), a.end(), 0.0);  // the pass must set them
     const auto passes = sph::detail::makePairPasses<D>(isa);
     std::array<std::vector<double>, D> fp, fv;
     passes->pack(P, &pp.eos, 1);
@@ -71,9 +64,13 @@ void variantsAgree(sph::KernelType kernel) {
     agree(out[0].full, out[k].full, isas[k] + " density rate");
     agree(out[0].continuity, out[k].continuity, isas[k] + " continuity pass");
   }
-  // Each pass must have done something: a plain copy would agree too.
-  for (int d = 0; d < D; ++d)
-    EXPECT_NE(out[0].a[d], sim.particles().a[d]) << "the accelerations were not evaluated";
+  // Each pass must have done something: a plain copy would agree too. The
+  // simulation's own evaluation (the same constants) is the reference.
+  for (int d = 0; d < D; ++d) {
+    EXPECT_NE(out[0].a[d], std::vector<double>(out[0].a[d].size(), 0.0))
+        << "the accelerations were not evaluated";
+    agree(sim.particles().a[d], out[0].a[d], isas[0] + " acceleration against the simulation's");
+  }
 }
 
 TEST(PairPasses, EveryVariantGivesTheSameRates2D) { variantsAgree<2>(sph::KernelType::WendlandC2); }

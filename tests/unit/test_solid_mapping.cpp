@@ -253,15 +253,20 @@ TEST(SolidMapping, GmshGroupsAreReadByName) {
 // the sections PETSc reads).
 TEST(SolidMapping, MalformedGmshFilesAreErrors) {
   const std::string corpus = SPHFSI_SOURCE_DIR "/fuzz/corpus/mesh/";
-  try {
-    fsi::readGmshMesh(corpus + "petsc_crash_cut_tet.msh", 3, 1);
-    FAIL();
-  } catch (const fsi::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("petsc_crash_cut_tet.msh:703: error: an element of "
-                                         "Gmsh type 4 has 1 nodes; the type has 4"),
-              std::string::npos)
-        << e.what();
-  }
+  // The message readGmshMesh throws for a file (empty if it reads it).
+  auto errorOf = [](const std::string& path) {
+    try {
+      fsi::readGmshMesh(path, 3, 1);
+    } catch (const fsi::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string cut = errorOf(corpus + "petsc_crash_cut_tet.msh");
+  EXPECT_NE(cut.find("petsc_crash_cut_tet.msh:703: error: an element of "
+                     "Gmsh type 4 has 1 nodes; the type has 4"),
+            std::string::npos)
+      << cut;
   // An element naming a node the file lacks.
   std::ifstream in(SPHFSI_SOURCE_DIR "/tests/data/beam3d.msh");
   std::vector<std::string> beam;
@@ -273,15 +278,11 @@ TEST(SolidMapping, MalformedGmshFilesAreErrors) {
     std::ofstream out(p);
     for (const std::string& l : beam) out << l << "\n";
   }
-  try {
-    fsi::readGmshMesh(p, 3, 1);
-    FAIL();
-  } catch (const fsi::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown_node.msh:703: error: an element names node "
-                                         "9999, which no node block defines"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string unknown = errorOf(p);
+  EXPECT_NE(unknown.find("unknown_node.msh:703: error: an element names node "
+                         "9999, which no node block defines"),
+            std::string::npos)
+      << unknown;
   const auto start = std::chrono::steady_clock::now();
   const fsi::SolidMesh m = fsi::readGmshMesh(corpus + "physical_names_count.msh", 2, 1);
   const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
