@@ -142,9 +142,9 @@ struct Packed {
   }
   /// Whether the stencil of a cell holds any fluid particle: boundary
   /// particles without one have zero rates and need no pair loop.
-  bool fluidNear(const CellGrid<D>& grid, std::int64_t cell) const {
+  bool fluidNear(const CellGrid<D>& grid, std::int64_t first, std::int64_t last) const {
     bool any = false;
-    grid.forEachStencilRun(cell, kReach<D>, [&](std::uint32_t b, std::uint32_t e) {
+    grid.forEachStencilRun(first, last, kReach<D>, [&](std::uint32_t b, std::uint32_t e) {
       any = any || fluidBefore[e] != fluidBefore[b];
     });
     return any;
@@ -163,10 +163,10 @@ struct BufferFields {
 /// each); what a chunk writes past a run's end is overwritten by the next
 /// run, and the padding too is written a whole chunk at a time.
 template <int D>
-void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t cell,
-                const Packed<D>& P, const double* origin, BufferFields f) {
+void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t first,
+                std::int64_t last, const Packed<D>& P, const double* origin, BufferFields f) {
   std::size_t total = 0;
-  grid.forEachStencilRun(cell, kReach<D>,
+  grid.forEachStencilRun(first, last, kReach<D>,
                          [&](std::uint32_t b, std::uint32_t e) { total += e - b; });
   B.ensure(total + 2 * kSimdPad);
   auto copy = [](Real* __restrict dst, const Real* __restrict src, std::size_t len) {
@@ -185,7 +185,7 @@ void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t cell
     for (; k < len; ++k) dst[k] = Real(src[k] - o);
   };
   std::size_t n = 0;
-  grid.forEachStencilRun(cell, kReach<D>, [&](std::uint32_t b, std::uint32_t e) {
+  grid.forEachStencilRun(first, last, kReach<D>, [&](std::uint32_t b, std::uint32_t e) {
     const std::size_t len = e - b;
     for (int d = 0; d < D; ++d) {
       copyRelative(B.x[d].data() + n, P.x[d] + b, origin[d], len, P.n - b);
@@ -227,17 +227,39 @@ void dispatchKernel(KernelType t, double h, Fn&& fn) {
     fn(WendlandC2<D, Real>(h));
 }
 
-/// Inside a parallel region: calls fn(cell, begin, end) for the non-empty
-/// cells, shared among the threads in small dynamic chunks (each particle's result depends only on
-/// its own cell's buffer, so the split does not change any bit).
-template <int D, class Fn>
-void forEachCell(const CellGrid<D>& grid, Fn&& fn) {
+/// The target groups: runs of at most kGroup<D> active cells of one row
+/// along x that share one buffer (the union of their stencils). out[g] is
+/// the index into grid.activeCells() of group g's first cell; out.back()
+/// the number of active cells.
+template <int D>
+void cellGroups(const CellGrid<D>& grid, std::vector<std::uint32_t>& out) {
   const auto& active = grid.activeCells();
-  const std::int64_t n = static_cast<std::int64_t>(active.size());
+  const std::int64_t nx = grid.dims()[0];
+  out.clear();
+  std::int64_t key = -1;
+  for (std::size_t k = 0; k < active.size(); ++k) {
+    const std::int64_t c = active[k];
+    const std::int64_t row = c / nx, x = c - row * nx;
+    const std::int64_t g = row * ((nx + kGroup<D> - 1) / kGroup<D>)+x / kGroup<D>;
+    if (g != key) out.push_back(static_cast<std::uint32_t>(k));
+    key = g;
+  }
+  out.push_back(static_cast<std::uint32_t>(active.size()));
+}
+
+/// Inside a parallel region: calls fn(first, last, begin, end) for each
+/// target group (its first and last cells and its particles), shared among
+/// the threads in small dynamic chunks (each particle's result depends only
+/// on its group's buffer, so the split does not change any bit).
+template <int D, class Fn>
+void forEachGroup(const CellGrid<D>& grid, const std::vector<std::uint32_t>& groups, Fn&& fn) {
+  const auto& active = grid.activeCells();
+  const std::int64_t n = static_cast<std::int64_t>(groups.size()) - 1;
 #pragma omp for schedule(dynamic, 64)
   for (std::int64_t k = 0; k < n; ++k) {
-    const std::int64_t cell = active[static_cast<std::size_t>(k)];
-    fn(cell, grid.cellStart(cell), grid.cellStart(cell + 1));
+    const std::int64_t first = active[groups[static_cast<std::size_t>(k)]];
+    const std::int64_t last = active[groups[static_cast<std::size_t>(k) + 1] - 1];
+    fn(first, last, grid.cellStart(first), grid.cellStart(last + 1));
   }
 }
 

@@ -1,3 +1,6 @@
+#include <omp.h>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sph/Error.hpp>
@@ -6,7 +9,8 @@
 namespace sph {
 
 template <int D>
-CellGrid<D>::CellGrid(const Box& domain, double cell_size) : cell_(cell_size) {
+CellGrid<D>::CellGrid(const Box& domain, double cell_size)
+    : cell_(cell_size), inv_cell_(1.0 / cell_size) {
   if (!(cell_size > 0.0)) throw Error("neighbour grid: cell size must be > 0");
   ncells_ = 1;
   for (int d = 0; d < D; ++d) {
@@ -19,19 +23,6 @@ CellGrid<D>::CellGrid(const Box& domain, double cell_size) : cell_(cell_size) {
   if (ncells_ > std::numeric_limits<std::uint32_t>::max() / 2)
     throw Error("neighbour grid: the domain holds too many cells; shrink [domain] or coarsen");
   start_.assign(static_cast<std::size_t>(ncells_) + 1, 0);
-}
-
-template <int D>
-std::int64_t CellGrid<D>::cellOf(const std::array<double, D>& pos) const {
-  std::int64_t c = 0;
-  std::int64_t stride = 1;
-  for (int d = 0; d < D; ++d) {
-    const double s = (pos[d] - origin_[d]) / cell_;
-    if (!(s >= 0.0) || s >= dims_[d]) return -1;  // also rejects NaN
-    c += static_cast<std::int64_t>(s) * stride;
-    stride *= dims_[d];
-  }
-  return c;
 }
 
 template <int D>
@@ -56,17 +47,93 @@ void CellGrid<D>::sort(const std::array<std::vector<double>, D>& x,
                        std::vector<std::uint32_t>& order) {
   const std::size_t n = x[0].size();
   cellIds_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::array<double, D> p;
-    for (int d = 0; d < D; ++d) p[d] = x[d][i];
-    const std::int64_t c = cellOf(p);
-    cellIds_[i] = static_cast<std::uint32_t>(c);  // caller guarantees c >= 0
+  order.resize(n);
+  start_[0] = 0;
+  const int nt = omp_get_max_threads();
+  // Per thread: the cell range [lo, hi] of its block of particles.
+  std::vector<std::int64_t> lo(static_cast<std::size_t>(nt)), hi(static_cast<std::size_t>(nt));
+  for (auto* v : {&hist_, &cursor_, &act_})
+    if (v->size() < static_cast<std::size_t>(nt)) v->resize(static_cast<std::size_t>(nt));
+  std::vector<std::uint32_t> blockSum(static_cast<std::size_t>(nt));
+  bool parallel = nt > 1;
+#pragma omp parallel num_threads(nt)
+  {
+    const std::size_t T = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t b = n * t / T, e = n * (t + 1) / T;
+    std::int64_t cmin = ncells_, cmax = -1;
+    for (std::size_t i = b; i < e; ++i) {
+      std::array<double, D> p;
+      for (int d = 0; d < D; ++d) p[d] = x[d][i];
+      const std::int64_t c = cellOf(p);  // caller guarantees c >= 0
+      cellIds_[i] = static_cast<std::uint32_t>(c);
+      cmin = std::min(cmin, c);
+      cmax = std::max(cmax, c);
+    }
+    lo[t] = cmin;
+    hi[t] = cmax;
+#pragma omp barrier
+#pragma omp single
+    {
+      // The particles come sorted from the last step but for the few that
+      // changed cells, so the blocks' cell ranges barely overlap; when they
+      // do (the first sort, or fewer threads than the region asked for),
+      // the serial sort below.
+      std::int64_t span = 0;
+      for (std::size_t k = 0; k < T; ++k) span += std::max<std::int64_t>(0, hi[k] - lo[k] + 1);
+      parallel = parallel && T == static_cast<std::size_t>(nt) && span <= 2 * ncells_ + 1024;
+    }
+    if (parallel) {
+      // 1. Each thread counts its block's particles per cell of its range.
+      std::vector<std::uint32_t>& h = hist_[t];
+      const std::int64_t width = hi[t] >= lo[t] ? hi[t] - lo[t] + 1 : 0;
+      h.assign(static_cast<std::size_t>(width), 0u);
+      for (std::size_t i = b; i < e; ++i) ++h[cellIds_[i] - lo[t]];
+#pragma omp barrier
+      // 2. Cell counts (threads split the cells), then their prefix sum.
+      auto countOf = [&](std::size_t k, std::int64_t c) -> std::uint32_t {
+        return c >= lo[k] && c <= hi[k] ? hist_[k][static_cast<std::size_t>(c - lo[k])] : 0u;
+      };
+      const std::int64_t c0 = ncells_ * std::int64_t(t) / std::int64_t(T);
+      const std::int64_t c1 = ncells_ * std::int64_t(t + 1) / std::int64_t(T);
+      std::uint32_t sum = 0;
+      std::vector<std::uint32_t>& mine = act_[t];
+      mine.clear();
+      for (std::int64_t c = c0; c < c1; ++c) {
+        std::uint32_t cnt = 0;
+        for (std::size_t k = 0; k < T; ++k) cnt += countOf(k, c);
+        if (cnt) mine.push_back(static_cast<std::uint32_t>(c));
+        start_[c + 1] = sum += cnt;
+      }
+      blockSum[t] = sum;
+#pragma omp barrier
+      std::uint32_t before = 0;  // particles in the cells of the threads before
+      for (std::size_t k = 0; k < t; ++k) before += blockSum[k];
+      if (before)
+        for (std::int64_t c = c0; c < c1; ++c) start_[c + 1] += before;
+#pragma omp barrier
+      // 3. Each thread's cursor in each cell of its range: the cell's start
+      //    plus the particles of the earlier threads' blocks there (stable).
+      std::vector<std::uint32_t>& cursor = cursor_[t];
+      cursor.resize(h.size());
+      for (std::int64_t c = lo[t]; c <= hi[t]; ++c) {
+        std::uint32_t cur = start_[c];
+        for (std::size_t k = 0; k < t; ++k) cur += countOf(k, c);
+        cursor[static_cast<std::size_t>(c - lo[t])] = cur;
+      }
+      for (std::size_t i = b; i < e; ++i)
+        order[cursor[cellIds_[i] - lo[t]]++] = static_cast<std::uint32_t>(i);
+    }
+  }
+  if (parallel) {
+    active_.clear();
+    for (std::size_t k = 0; k < static_cast<std::size_t>(nt); ++k)
+      active_.insert(active_.end(), act_[k].begin(), act_[k].end());
+    return;
   }
   std::fill(start_.begin(), start_.end(), 0u);
   for (std::size_t i = 0; i < n; ++i) ++start_[cellIds_[i] + 1];
   for (std::int64_t c = 0; c < ncells_; ++c) start_[c + 1] += start_[c];
-  order.resize(n);
   // Scatter in particle order: stable, so the order inside a cell is kept.
   // start_[c] serves as cell c's cursor, which ends at its end, the next
   // cell's start: shifting by one restores the starts.

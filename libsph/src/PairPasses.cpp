@@ -40,56 +40,59 @@ class Passes final : public PairPasses<D> {
     double cmax = 0.0, mumax = 0.0, amax2 = 0.0;
     Real gap2 = kFar;  // nearest fluid-boundary pair
     prepareBuffers();
+    const std::vector<std::uint32_t>& gr = groups(grid);  // before the threads start
     dispatchKernel<D>(prm.kernel, prm.h, [&](const auto& kern) {
 #pragma omp parallel reduction(max : cmax, mumax, amax2) reduction(min : gap2)
       {
         NeighborBuffer<D>& B = buffer();
-        forEachCell<D>(grid, [&](std::int64_t cell, std::uint32_t b, std::uint32_t e) {
-          if (packed_.fluidBefore[e] == packed_.fluidBefore[b] && !packed_.fluidNear(grid, cell)) {
-            for (std::uint32_t i = b; i < e; ++i) {  // dry boundary
-              pts.drho[i] = 0.0;
-              for (int d = 0; d < D; ++d) pts.a[d][i] = 0.0;
-            }
-            return;
-          }
-          const auto origin = originOf(pts, b);
-          fillBuffer(B, grid, cell, packed_, origin.data(), BufferFields{});
-          for (std::uint32_t i = b; i < e; ++i) {
-            const Target<D> ti = target(pts, packed_, i, origin.data());
-            cmax = std::max(cmax, eos.soundSpeed(pts.rho[i]));
-            if (!pts.isFluid(i))
-              for (int d = 0; d < D; ++d) pts.a[d][i] = 0.0;
-            if (pts.isStructure(i)) {
-              double ap[D], av[D];
-              Real g2;
-              structureRates<D>(kern, pc, B, ti, ap, av, pts.drho[i], g2);
-              gap2 = std::min(gap2, g2);
-              for (int d = 0; d < D; ++d) {
-                fpress[d][i] = pts.mass[i] * ap[d];
-                fvisc[d][i] = pts.mass[i] * av[d];
+        forEachGroup<D>(
+            grid, gr, [&](std::int64_t first, std::int64_t last, std::uint32_t b, std::uint32_t e) {
+              if (packed_.fluidBefore[e] == packed_.fluidBefore[b] &&
+                  !packed_.fluidNear(grid, first, last)) {
+                for (std::uint32_t i = b; i < e; ++i) {  // dry boundary
+                  pts.drho[i] = 0.0;
+                  for (int d = 0; d < D; ++d) pts.a[d][i] = 0.0;
+                }
+                return;
               }
-              continue;
-            }
-            if (!pts.isFluid(i)) {
-              Real g2;
-              pts.drho[i] = densityRate<D, true, false, true>(kern, pc, B, ti, &g2);
-              gap2 = std::min(gap2, g2);
-              continue;
-            }
-            double acc[D], dr;
-            const Real mu = diffuse ? fluidRates<D, true>(kern, pc, B, ti, acc, dr)
-                                    : fluidRates<D, false>(kern, pc, B, ti, acc, dr);
-            mumax = std::max(mumax, double(mu));
-            double a2 = 0.0;
-            for (int d = 0; d < D; ++d) {
-              acc[d] += g[d];
-              pts.a[d][i] = acc[d];
-              a2 += acc[d] * acc[d];
-            }
-            pts.drho[i] = dr;
-            amax2 = std::max(amax2, a2);
-          }
-        });
+              const auto origin = originOf(pts, b);
+              fillBuffer(B, grid, first, last, packed_, origin.data(), BufferFields{});
+              for (std::uint32_t i = b; i < e; ++i) {
+                const Target<D> ti = target(pts, packed_, i, origin.data());
+                cmax = std::max(cmax, eos.soundSpeed(pts.rho[i]));
+                if (!pts.isFluid(i))
+                  for (int d = 0; d < D; ++d) pts.a[d][i] = 0.0;
+                if (pts.isStructure(i)) {
+                  double ap[D], av[D];
+                  Real g2;
+                  structureRates<D>(kern, pc, B, ti, ap, av, pts.drho[i], g2);
+                  gap2 = std::min(gap2, g2);
+                  for (int d = 0; d < D; ++d) {
+                    fpress[d][i] = pts.mass[i] * ap[d];
+                    fvisc[d][i] = pts.mass[i] * av[d];
+                  }
+                  continue;
+                }
+                if (!pts.isFluid(i)) {
+                  Real g2;
+                  pts.drho[i] = densityRate<D, true, false, true>(kern, pc, B, ti, &g2);
+                  gap2 = std::min(gap2, g2);
+                  continue;
+                }
+                double acc[D], dr;
+                const Real mu = diffuse ? fluidRates<D, true>(kern, pc, B, ti, acc, dr)
+                                        : fluidRates<D, false>(kern, pc, B, ti, acc, dr);
+                mumax = std::max(mumax, double(mu));
+                double a2 = 0.0;
+                for (int d = 0; d < D; ++d) {
+                  acc[d] += g[d];
+                  pts.a[d][i] = acc[d];
+                  a2 += acc[d] * acc[d];
+                }
+                pts.drho[i] = dr;
+                amax2 = std::max(amax2, a2);
+              }
+            });
       }
     });
     const double gap =
@@ -101,28 +104,32 @@ class Passes final : public PairPasses<D> {
     const PairConsts pc = consts(prm);
     const bool diffuse = prm.diffuse;
     prepareBuffers();
+    const std::vector<std::uint32_t>& gr = groups(grid);  // before the threads start
     dispatchKernel<D>(prm.kernel, prm.h, [&](const auto& kern) {
 #pragma omp parallel
       {
         NeighborBuffer<D>& B = buffer();
-        forEachCell<D>(grid, [&](std::int64_t cell, std::uint32_t b, std::uint32_t e) {
-          if (packed_.fluidBefore[e] == packed_.fluidBefore[b] && !packed_.fluidNear(grid, cell)) {
-            for (std::uint32_t i = b; i < e; ++i) pts.drho[i] = 0.0;  // dry boundary
-            return;
-          }
-          const auto origin = originOf(pts, b);
-          // Continuity reads the densities for the diffusion term only.
-          fillBuffer(B, grid, cell, packed_, origin.data(), {true, true, diffuse, false});
-          for (std::uint32_t i = b; i < e; ++i) {
-            const Target<D> ti = target(pts, packed_, i, origin.data());
-            if (!pts.isFluid(i))
-              pts.drho[i] = densityRate<D, true, false>(kern, pc, B, ti);
-            else if (diffuse)
-              pts.drho[i] = densityRate<D, false, true>(kern, pc, B, ti);
-            else
-              pts.drho[i] = densityRate<D, false, false>(kern, pc, B, ti);
-          }
-        });
+        forEachGroup<D>(
+            grid, gr, [&](std::int64_t first, std::int64_t last, std::uint32_t b, std::uint32_t e) {
+              if (packed_.fluidBefore[e] == packed_.fluidBefore[b] &&
+                  !packed_.fluidNear(grid, first, last)) {
+                for (std::uint32_t i = b; i < e; ++i) pts.drho[i] = 0.0;  // dry boundary
+                return;
+              }
+              const auto origin = originOf(pts, b);
+              // Continuity reads the densities for the diffusion term only.
+              fillBuffer(B, grid, first, last, packed_, origin.data(),
+                         {true, true, diffuse, false});
+              for (std::uint32_t i = b; i < e; ++i) {
+                const Target<D> ti = target(pts, packed_, i, origin.data());
+                if (!pts.isFluid(i))
+                  pts.drho[i] = densityRate<D, true, false>(kern, pc, B, ti);
+                else if (diffuse)
+                  pts.drho[i] = densityRate<D, false, true>(kern, pc, B, ti);
+                else
+                  pts.drho[i] = densityRate<D, false, false>(kern, pc, B, ti);
+              }
+            });
       }
     });
   }
@@ -131,18 +138,20 @@ class Passes final : public PairPasses<D> {
                std::vector<double>& out) override {
     const PairConsts pc = consts(prm);
     prepareBuffers();
+    const std::vector<std::uint32_t>& gr = groups(grid);  // before the threads start
     dispatchKernel<D>(prm.kernel, prm.h, [&](const auto& kern) {
 #pragma omp parallel
       {
         NeighborBuffer<D>& B = buffer();
-        forEachCell<D>(grid, [&](std::int64_t cell, std::uint32_t b, std::uint32_t e) {
-          if (packed_.fluidBefore[e] == packed_.fluidBefore[b]) return;  // no fluid to filter
-          const auto origin = originOf(pts, b);
-          fillBuffer(B, grid, cell, packed_, origin.data(), {false, false, true, false});
-          for (std::uint32_t i = b; i < e; ++i)
-            if (pts.isFluid(i))
-              out[i] = shepardDensity<D>(kern, pc, B, target(pts, packed_, i, origin.data()));
-        });
+        forEachGroup<D>(
+            grid, gr, [&](std::int64_t first, std::int64_t last, std::uint32_t b, std::uint32_t e) {
+              if (packed_.fluidBefore[e] == packed_.fluidBefore[b]) return;  // no fluid to filter
+              const auto origin = originOf(pts, b);
+              fillBuffer(B, grid, first, last, packed_, origin.data(), {false, false, true, false});
+              for (std::uint32_t i = b; i < e; ++i)
+                if (pts.isFluid(i))
+                  out[i] = shepardDensity<D>(kern, pc, B, target(pts, packed_, i, origin.data()));
+            });
       }
     });
   }
@@ -160,12 +169,22 @@ class Passes final : public PairPasses<D> {
     const auto n = static_cast<std::size_t>(omp_get_max_threads());
     if (buffers_.size() < n) buffers_.resize(n);
   }
+  /// The target groups of the grid's current order (built once per order).
+  const std::vector<std::uint32_t>& groups(const CellGrid<D>& grid) {
+    if (groupsLayout_ != packed_.layout) {
+      cellGroups(grid, groups_);
+      groupsLayout_ = packed_.layout;
+    }
+    return groups_;
+  }
   NeighborBuffer<D>& buffer() {
     return buffers_.at(static_cast<std::size_t>(omp_get_thread_num()));
   }
 
   Packed<D> packed_;                        // what the pair loops read
   std::vector<NeighborBuffer<D>> buffers_;  // one per thread
+  std::vector<std::uint32_t> groups_;       // cellGroups() of the last order
+  std::uint64_t groupsLayout_ = ~std::uint64_t(0);
 };
 
 }  // namespace

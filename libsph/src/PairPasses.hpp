@@ -29,6 +29,15 @@ namespace sph::detail {
 template <int D>
 inline constexpr int kReach = D == 2 ? 1 : 2;
 
+/// Target cells per buffer: up to kGroup consecutive cells of a row along x
+/// share one buffer, the union of their stencils, so that a buffer fill
+/// serves more targets for a few more candidates. Measured on the bench
+/// cases (2 threads, ns per particle-step): in 3D 2 cells 373, 1 cell 398,
+/// 3 cells 388, 4 cells 414; in 2D (cells of 2h, 8 particles each) 2 cells
+/// 90 against 86 for 1.
+template <int D>
+inline constexpr int kGroup = D == 2 ? 1 : 2;
+
 /// The constants of the pair loops, in double; each variant rounds them to
 /// its loops' precision. eta2 = 0.01 h^2, supp2 = (2h)^2, visc2 = 2 x the
 /// dynamic viscosity, diff = 2 delta h c0, kH = rho0 / c0^2.

@@ -78,13 +78,21 @@ inline PairTerms pairTerms(const K& kern, const PairConsts& pc, const BufferView
   t.uy = ti.v[1] - b.vy[j];
   t.uz = D == 3 ? ti.v[2] - b.vz[j] : Real(0);
   t.vdx = t.ux * t.dx + t.uy * t.dy + t.uz * t.dz;
-  const Real inv = Real(1) / (r2 + pc.eta2);
-  t.mu = avMu(pc.h, t.vdx, r2);
-  t.pi =
-      avPi(pc.q1, pc.q2, t.mu, t.vdx, Real(0.5) * (ti.c + b.c[j]), Real(0.5) * (ti.rho + b.rho[j]));
+  // The pair's three quotients, 1 / (r^2 + eta^2) (the laminar term and
+  // mu_ij), 1 / rho_j (V_j) and 1 / rhobar_ij (Pi_ij), from one division
+  // (three divisions ran bench2d's full evaluation 7 % slower on one
+  // thread). The product stays far inside float's range: r^2 < 3e30 even
+  // for the padding (kFar), and densities are O(1e3).
+  const Real d1 = r2 + pc.eta2, rj = b.rho[j], rs = ti.rho + rj;
+  const Real inv = Real(1) / (d1 * rj * rs);
+  const Real invD1 = inv * rj * rs;                // 1 / (r^2 + eta^2)
+  const Real invRhoJ = inv * d1 * rs;              // 1 / rho_j
+  const Real invRhoBar = Real(2) * inv * d1 * rj;  // 1 / rhobar, rhobar = (rho_i + rho_j) / 2
+  t.mu = pc.h * t.vdx * invD1;                     // eq. (7), eta^2 = 0.01 h^2
+  t.pi = avPiOver(pc.q1, pc.q2, t.mu, t.vdx, Real(0.5) * (ti.c + b.c[j]), invRhoBar);
   t.mF = b.m[j] * F;
   t.psum = ti.prho2 + b.prho2[j];
-  t.vFr = t.mF / b.rho[j] * r2 * inv;
+  t.vFr = t.mF * invRhoJ * r2 * invD1;
   t.lam = t.vFr * visc_i;
   return t;
 }
@@ -217,7 +225,7 @@ double densityRate(const K kern, const PairConsts pc, const NeighborBuffer<D>& B
         (v0 - bvx[j]) * dx + (v1 - bvy[j]) * dy + (D == 3 ? (v2 - bvz[j]) * dz : Real(0));
     dr += (FluidOnly ? bm[j] * bf[j] : bm[j]) * F * vdx;
     if constexpr (Diffuse) {
-      const Real vFr = bm[j] * F / brho[j] * r2 / (r2 + pc.eta2);
+      const Real vFr = bm[j] * F * r2 / (brho[j] * (r2 + pc.eta2));  // one division
       dr += bf[j] * diffusionTerm<D>(pc, ti.rho, brho[j], vFr, dx, dy, dz);
     }
   }

@@ -1,5 +1,6 @@
 // The cell-linked list against brute force on random particles.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <random>
@@ -86,3 +87,61 @@ TEST(CellGrid, OutsideIsMinusOne) {
 }
 
 }  // namespace
+
+// The sort's parallel path (particles nearly sorted by cell, as from the
+// last step) gives the same order, cell starts and active cells as a stable
+// sort by cell, at 1, 2 and 3 threads; the first, unsorted call takes the
+// serial path and must agree too.
+template <int D>
+void parallelSortIsStable(unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::size_t n = 4000;
+  sph::Box dom;
+  for (int d = 0; d < D; ++d) {
+    dom.min[d] = 0.0;
+    dom.max[d] = 1.0;
+  }
+  std::array<std::vector<double>, D> x;
+  for (int d = 0; d < D; ++d) {
+    x[d].resize(n);
+    for (auto& v : x[d]) v = u(rng);
+  }
+  const int before = omp_get_max_threads();
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    sph::CellGrid<D> grid(dom, 0.05);
+    std::vector<std::uint32_t> order;
+    for (int round = 0; round < 3; ++round) {
+      // Each round: sorted by the last round's order, then a few moved.
+      auto cellOf = [&](std::size_t i) {
+        std::array<double, D> p;
+        for (int d = 0; d < D; ++d) p[d] = x[d][i];
+        return grid.cellOf(p);
+      };
+      std::vector<std::uint32_t> want(n);
+      for (std::size_t i = 0; i < n; ++i) want[i] = static_cast<std::uint32_t>(i);
+      std::stable_sort(want.begin(), want.end(),
+                       [&](std::uint32_t a, std::uint32_t b) { return cellOf(a) < cellOf(b); });
+      grid.sort(x, order);
+      ASSERT_EQ(order, want) << threads << " threads, round " << round;
+      std::vector<std::uint32_t> active;
+      for (std::size_t k = 0; k < n; ++k)
+        if (active.empty() || active.back() != cellOf(order[k]))
+          active.push_back(static_cast<std::uint32_t>(cellOf(order[k])));
+      ASSERT_EQ(grid.activeCells(), active);
+      for (std::size_t k = 0; k < n; ++k) ASSERT_LE(grid.cellStart(cellOf(order[k])), k);
+      ASSERT_EQ(grid.cellStart(grid.cellCount()), n);
+      for (int d = 0; d < D; ++d) {  // apply the order, then move one in 20
+        std::vector<double> s(n);
+        for (std::size_t k = 0; k < n; ++k) s[k] = x[d][order[k]];
+        x[d].swap(s);
+        for (std::size_t k = 0; k < n; k += 20)
+          x[d][k] = std::clamp(x[d][k] + 0.08 * (u(rng) - 0.5), 0.0, 0.999);
+      }
+    }
+  }
+  omp_set_num_threads(before);
+}
+TEST(CellGrid, ParallelSortIsStable2D) { parallelSortIsStable<2>(3); }
+TEST(CellGrid, ParallelSortIsStable3D) { parallelSortIsStable<3>(4); }

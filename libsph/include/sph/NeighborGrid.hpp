@@ -18,8 +18,20 @@ class CellGrid {
   /// Cells of size >= cell_size covering `domain`.
   CellGrid(const Box& domain, double cell_size);
 
-  /// Cell of a position, or -1 outside the domain.
-  std::int64_t cellOf(const std::array<double, D>& pos) const;
+  /// Cell of a position, or -1 outside the domain. Inline, with the
+  /// reciprocal of the cell size (the sort and the outside check call it for
+  /// every particle each step; a division per axis cost 3 ns per particle).
+  std::int64_t cellOf(const std::array<double, D>& pos) const {
+    std::int64_t c = 0;
+    std::int64_t stride = 1;
+    for (int d = 0; d < D; ++d) {
+      const double s = (pos[d] - origin_[d]) * inv_cell_;
+      if (!(s >= 0.0) || s >= dims_[d]) return -1;  // also rejects NaN
+      c += static_cast<std::int64_t>(s) * stride;
+      stride *= dims_[d];
+    }
+    return c;
+  }
 
   /// Counting sort by cell (stable): fills `order` so that the sorted
   /// particle k is the old particle order[k], and the cell ranges. All
@@ -42,9 +54,16 @@ class CellGrid {
   /// within `reach` cells of cell c (rows along x are one range each).
   template <class F>
   void forEachStencilRun(std::int64_t c, int reach, F&& f) const {
-    const auto ijk = coords(c);
+    forEachStencilRun(c, c, reach, f);
+  }
+  /// The same for the cells first..last of one row along x (the union of
+  /// their stencils: rows along x from first's x - reach to last's + reach).
+  template <class F>
+  void forEachStencilRun(std::int64_t first, std::int64_t last, int reach, F&& f) const {
+    const auto ijk = coords(first);
+    const int xend = ijk[0] + static_cast<int>(last - first);
     const int xlo = ijk[0] - reach < 0 ? 0 : ijk[0] - reach;
-    const int xhi = ijk[0] + reach >= dims_[0] ? dims_[0] - 1 : ijk[0] + reach;
+    const int xhi = xend + reach >= dims_[0] ? dims_[0] - 1 : xend + reach;
     auto run = [&](std::int64_t rowBase) {
       const std::uint32_t b = start_[rowBase + xlo];
       const std::uint32_t e = start_[rowBase + xhi + 1];
@@ -97,17 +116,24 @@ class CellGrid {
   }
 
   std::size_t bytes() const {
-    return (start_.capacity() + cellIds_.capacity() + active_.capacity()) * sizeof(std::uint32_t);
+    std::size_t b = start_.capacity() + cellIds_.capacity() + active_.capacity();
+    for (const auto* v : {&hist_, &cursor_, &act_})
+      for (const auto& h : *v) b += h.capacity();
+    return b * sizeof(std::uint32_t);
   }
 
  private:
   std::array<double, D> origin_{};
   std::array<int, D> dims_{};
-  double cell_ = 1.0;
+  double cell_ = 1.0, inv_cell_ = 1.0;
   std::int64_t ncells_ = 0;
   std::vector<std::uint32_t> start_;    // ncells + 1
   std::vector<std::uint32_t> cellIds_;  // scratch: cell of each particle
   std::vector<std::uint32_t> active_;
+  // Scratch of the parallel sort, one of each per thread: the counts and
+  // the cursors over the cell range of its particles, the active cells of
+  // its share of the cells.
+  std::vector<std::vector<std::uint32_t>> hist_, cursor_, act_;
 };
 
 }  // namespace sph

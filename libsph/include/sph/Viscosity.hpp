@@ -20,6 +20,14 @@ inline Real avPi(Real q1, Real q2, Real mu, Real vdotx, Real cbar, Real rhobar) 
   return vdotx < Real(0) ? pi : Real(0);
 }
 
+/// avPi with the reciprocal of rhobar given (the pair loops take it from a
+/// division they share with the other quotients of the pair).
+template <class Real>
+inline Real avPiOver(Real q1, Real q2, Real mu, Real vdotx, Real cbar, Real invRhobar) {
+  const Real pi = (-q2 * cbar * mu + q1 * mu * mu) * invRhobar;
+  return vdotx < Real(0) ? pi : Real(0);
+}
+
 /// Eqs. (6)-(7) for one pair.
 template <class Real>
 inline Real artificialViscosity(Real q1, Real q2, Real h, Real vdotx, Real r2, Real cbar,
