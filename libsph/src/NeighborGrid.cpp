@@ -52,7 +52,7 @@ void CellGrid<D>::sort(const std::array<std::vector<double>, D>& x,
   const int nt = omp_get_max_threads();
   // Per thread: the cell range [lo, hi] of its block of particles.
   std::vector<std::int64_t> lo(static_cast<std::size_t>(nt)), hi(static_cast<std::size_t>(nt));
-  for (auto* v : {&hist_, &cursor_, &act_})
+  for (auto* v : {&hist_, &act_})
     if (v->size() < static_cast<std::size_t>(nt)) v->resize(static_cast<std::size_t>(nt));
   std::vector<std::uint32_t> blockSum(static_cast<std::size_t>(nt));
   bool parallel = nt > 1;
@@ -112,17 +112,22 @@ void CellGrid<D>::sort(const std::array<std::vector<double>, D>& x,
       if (before)
         for (std::int64_t c = c0; c < c1; ++c) start_[c + 1] += before;
 #pragma omp barrier
-      // 3. Each thread's cursor in each cell of its range: the cell's start
-      //    plus the particles of the earlier threads' blocks there (stable).
-      std::vector<std::uint32_t>& cursor = cursor_[t];
-      cursor.resize(h.size());
-      for (std::int64_t c = lo[t]; c <= hi[t]; ++c) {
-        std::uint32_t cur = start_[c];
-        for (std::size_t k = 0; k < t; ++k) cur += countOf(k, c);
-        cursor[static_cast<std::size_t>(c - lo[t])] = cur;
+      // 3. The counts become cursors in place, each cell by the thread that
+      //    summed it in step 2: the cell's start plus the particles of the
+      //    earlier blocks there (stable).
+      for (std::int64_t c = c0; c < c1; ++c) {
+        std::uint32_t run = start_[c];
+        for (std::size_t k = 0; k < T; ++k)
+          if (c >= lo[k] && c <= hi[k]) {
+            std::uint32_t& v = hist_[k][static_cast<std::size_t>(c - lo[k])];
+            const std::uint32_t cnt = v;
+            v = run;
+            run += cnt;
+          }
       }
+#pragma omp barrier
       for (std::size_t i = b; i < e; ++i)
-        order[cursor[cellIds_[i] - lo[t]]++] = static_cast<std::uint32_t>(i);
+        order[h[cellIds_[i] - lo[t]]++] = static_cast<std::uint32_t>(i);
     }
   }
   if (parallel) {

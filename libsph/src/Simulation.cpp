@@ -45,7 +45,17 @@ struct Simulation<D>::Impl {
   OrderingScratch ordering;
   std::unique_ptr<BoundaryModel<D>> boundary;
   std::uint64_t layout = 0;  // numbers the particles' order (PairPasses::pack)
+  bool structures = false;   // any structure particle (set by init and restoreState)
 };
+
+namespace {
+template <int D>
+bool anyStructure(const Particles<D>& P) {
+  return std::any_of(P.kind.begin(), P.kind.end(), [](std::int32_t k) {
+    return k == static_cast<std::int32_t>(Kind::Structure);
+  });
+}
+}  // namespace
 
 template <int D>
 Simulation<D>::Simulation(const CaseParams& params) : params_(params), eos_(makeEos(params.fluid)) {
@@ -89,6 +99,7 @@ void Simulation<D>::init() {
   }
   updateGates();
   sortByCell(pts_, grid_, impl_->ordering);
+  impl_->structures = anyStructure(pts_);
   computeRates();
 }
 
@@ -124,9 +135,7 @@ void Simulation<D>::computeRates() {
   I.passes->pack(pts_, &eos_, I.layout);
   lap.emplace(times_.rates);
   // Zero except where a structure particle sees fluid; none without one.
-  const bool structures = std::any_of(pts_.kind.begin(), pts_.kind.end(), [](std::int32_t k) {
-    return k == static_cast<std::int32_t>(Kind::Structure);
-  });
+  const bool structures = I.structures;
   for (int d = 0; d < D; ++d) {
     fpress_[d].assign(structures ? n : 0, 0.0);
     fvisc_[d].assign(structures ? n : 0, 0.0);
@@ -328,6 +337,7 @@ void Simulation<D>::restoreState(const State& s) {
   pts_ = s.particles;
   grid_ = s.grid;
   ++impl_->layout;
+  impl_->structures = anyStructure(pts_);
   t_ = s.t;
   nsteps_ = s.steps;
   limits_ = s.limits;

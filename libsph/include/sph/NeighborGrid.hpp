@@ -117,7 +117,7 @@ class CellGrid {
 
   std::size_t bytes() const {
     std::size_t b = start_.capacity() + cellIds_.capacity() + active_.capacity();
-    for (const auto* v : {&hist_, &cursor_, &act_})
+    for (const auto* v : {&hist_, &act_})
       for (const auto& h : *v) b += h.capacity();
     return b * sizeof(std::uint32_t);
   }
@@ -130,10 +130,10 @@ class CellGrid {
   std::vector<std::uint32_t> start_;    // ncells + 1
   std::vector<std::uint32_t> cellIds_;  // scratch: cell of each particle
   std::vector<std::uint32_t> active_;
-  // Scratch of the parallel sort, one of each per thread: the counts and
-  // the cursors over the cell range of its particles, the active cells of
-  // its share of the cells.
-  std::vector<std::vector<std::uint32_t>> hist_, cursor_, act_;
+  // Scratch of the parallel sort, one of each per thread: the counts (then
+  // cursors) over the cell range of its particles, the active cells of its
+  // share of the cells.
+  std::vector<std::vector<std::uint32_t>> hist_, act_;
 };
 
 }  // namespace sph
