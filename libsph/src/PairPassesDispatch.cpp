@@ -56,22 +56,28 @@ constexpr const char* kVariants[] = {SPH_PASSES_ONE_NAME};
 bool cpuRuns(const std::string& isa) { return isa == kVariants[0]; }
 #endif
 
+/// Why `isa` cannot serve here, or "" when it can: not a variant of this
+/// build, or one this CPU does not run.
+std::string refusal(const std::string& isa) {
+  std::string names;
+  bool known = false;
+  for (const char* v : kVariants) {
+    known = known || isa == v;
+    names += std::string(names.empty() ? "" : ", ") + v;
+  }
+  if (!known) return "this build has the pair loops for " + names + " only";
+  if (!cpuRuns(isa)) return "this CPU does not run " + isa + " instructions";
+  return "";
+}
+
 std::string pick() {
   const char* env = std::getenv("SPHFSI_ISA");
   if (env && *env) {
     const std::string want = env;
-    std::string names;
-    for (const char* v : kVariants) {
-      if (want == v) {
-        if (!cpuRuns(want))
-          throw Error("SPHFSI_ISA=" + want + ": this CPU does not run " + want +
-                      " instructions; leave SPHFSI_ISA unset to take the widest it runs");
-        return want;
-      }
-      names += std::string(names.empty() ? "" : ", ") + v;
-    }
-    throw Error("SPHFSI_ISA=" + want + ": this build has the pair loops for " + names +
-                " only; leave SPHFSI_ISA unset to take the widest the CPU runs");
+    if (const std::string why = refusal(want); !why.empty())
+      throw Error("SPHFSI_ISA=" + want + ": " + why +
+                  "; leave SPHFSI_ISA unset to take the widest the CPU runs");
+    return want;
   }
   for (const char* v : kVariants)
     if (cpuRuns(v)) return v;
@@ -115,10 +121,8 @@ std::vector<std::string> pairPassesIsas() {
 
 template <int D>
 std::unique_ptr<PairPasses<D>> makePairPasses(const std::string& isa) {
-  bool known = false;
-  for (const char* v : kVariants) known = known || isa == v;
-  if (!known) throw Error("pair passes: this build has no " + isa + " variant");
-  if (!cpuRuns(isa)) throw Error("pair passes: this CPU does not run " + isa + " instructions");
+  if (const std::string why = refusal(isa); !why.empty())
+    throw Error("pair passes: " + isa + ": " + why);
 #if SPH_PASSES_MULTI
   if (isa == "avx512") return avx512::make<D>();
   if (isa == "avx2") return avx2::make<D>();

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sph/Error.hpp>
 #include <sph/Simulation.hpp>
+#include <string>
 
 #include "PairPasses.hpp"
 #include "TestUtil.hpp"
@@ -79,7 +80,17 @@ TEST(PairPasses, EveryVariantGivesTheSameRates3D) {
 }
 
 TEST(PairPasses, AnUnknownVariantIsRefused) {
-  EXPECT_THROW(sph::detail::makePairPasses<2>("avx9"), sph::Error);
+  try {
+    sph::detail::makePairPasses<2>("avx9");
+    FAIL() << "avx9 was accepted";
+  } catch (const sph::Error& e) {
+    // The message names the variants the build has (the first it lists is
+    // one that this CPU runs, or the only one).
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("avx9"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("only"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(sph::detail::pairPassesIsas().back()), std::string::npos) << msg;
+  }
 }
 
 }  // namespace
