@@ -657,16 +657,28 @@ void runD(const Case& cs, const RunOptions& opt) {
     const std::size_t n = P.size();
     std::size_t bad = n;
     double v2max = 0.0;
-#pragma omp parallel for reduction(min : bad) reduction(max : v2max) schedule(static)
+    // Raw arrays and no branch, so that the loop vectorises (it runs every
+    // step). x - x is zero for a finite x and NaN for an infinite or NaN one.
+    const double* __restrict prho = P.rho.data();
+    const std::int32_t* __restrict pkind = P.kind.data();
+    const double *x0 = P.x[0].data(), *x1 = P.x[1].data(), *x2 = P.x[D - 1].data();
+    const double *v0 = P.v[0].data(), *v1 = P.v[1].data(), *v2p = P.v[D - 1].data();
+    constexpr auto fluidKind = static_cast<std::int32_t>(sph::Kind::Fluid);
+#pragma omp parallel for simd reduction(min : bad) reduction(max : v2max) schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      bool ok = std::isfinite(P.rho[i]);
+      double z = (prho[i] - prho[i]) + (x0[i] - x0[i]) + (x1[i] - x1[i]) + (v0[i] - v0[i]) +
+                 (v1[i] - v1[i]);
       double v2 = 0.0;
-      for (int d = 0; d < D; ++d) {
-        ok = ok && std::isfinite(P.x[d][i]) && std::isfinite(P.v[d][i]);
-        v2 += P.v[d][i] * P.v[d][i];
+      v2 += v0[i] * v0[i];
+      v2 += v1[i] * v1[i];
+      if constexpr (D == 3) {
+        z += (x2[i] - x2[i]) + (v2p[i] - v2p[i]);
+        v2 += v2p[i] * v2p[i];
       }
-      if (!ok && i < bad) bad = i;
-      if (P.isFluid(i) && v2 > v2max) v2max = v2;
+      const std::size_t b = z == 0.0 ? n : i;
+      bad = b < bad ? b : bad;
+      const double f = pkind[i] == fluidKind ? v2 : 0.0;
+      v2max = f > v2max ? f : v2max;
     }
     const double maxSpeed = std::sqrt(v2max);
     auto cause = [&](double vmax) {

@@ -525,7 +525,8 @@ void Coupler<D>::resume(const StateBag& bag) {
     if (f.grid.cellOf(pos) < 0)
       throw Error(bag.source + ": a particle outside this case's domain", Error::Kind::Input);
   }
-  f.grid.sort(P.x, order);
+  if (!f.grid.sort(P.x, order))  // checked above
+    throw Error(bag.source + ": a particle outside this case's domain", Error::Kind::Input);
   for (std::size_t i = 0; i < order.size(); ++i)
     if (order[i] != i)
       throw Error(bag.source + ": its particles are not sorted by cell", Error::Kind::Input);

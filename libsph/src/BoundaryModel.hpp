@@ -30,12 +30,11 @@ class BoundaryModel {
   /// the boundary densities the model imposes.
   virtual void beforeEvaluation(Particles<D>& P, const CellGrid<D>& grid) = 0;
 
-  /// Whether the integrator advances boundary particle i's density by its
-  /// continuity rate (clamped below at rho0); false where
-  /// beforeEvaluation() sets it.
-  bool integratesDensity(const Particles<D>& P, std::size_t i) const {
-    return !(setsGhostDensities_ && P.hasGhost(i));
-  }
+  /// Whether beforeEvaluation() sets the densities of the boundary
+  /// particles with a ghost node (Particles::hasGhost()): the integrator
+  /// then leaves theirs as they are, and advances every other boundary
+  /// particle's by its continuity rate (clamped below at rho0).
+  bool setsGhostDensities() const { return setsGhostDensities_; }
 
   virtual std::size_t bytes() const { return 0; }
 

@@ -3,7 +3,8 @@
 /// Internal to libsph: the data the pair loops read. Particles sorted by
 /// cell are packed once per pass (Packed), each target cell's stencil is
 /// copied into a contiguous, padded buffer (NeighborBuffer, fillBuffer),
-/// and the cells are shared among the threads (forEachCell).
+/// and the groups of cells are split among the threads (cellGroups,
+/// forEachGroup).
 #include <omp.h>
 
 #include <array>
@@ -110,20 +111,56 @@ struct Packed {
       for (int d = 0; d < D; ++d) v[d].resize(size);
       for (auto* f : {&rho, &prho2, &c, &m, &fluid}) f->resize(size);
     }
+    // Raw pointers and one simple loop per job, so that g++ vectorises
+    // them (through the vectors and with the EOS's branch inside, the loop
+    // ran scalar: 7 ns per particle for bench2d's two packs a step).
     const std::int32_t fluidKind = static_cast<std::int32_t>(Kind::Fluid);
     const std::size_t count = n;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < count; ++i) {
-      for (int d = 0; d < D; ++d) v[d][i] = Real(P.v[d][i]);
-      const double r = P.rho[i];
-      rho[i] = Real(r);
-      if (eos) {
-        prho2[i] = Real(eos->pressure(r) / (r * r));
-        c[i] = Real(eos->soundSpeed(r));
+    const double* __restrict prho = P.rho.data();
+    Real* __restrict qrho = rho.data();
+    const Murnaghan e = eos ? *eos : Murnaghan{};
+    const double c0 = e.c0();
+    const bool seven = e.gamma == 7.0;
+#pragma omp parallel
+    {
+      for (int d = 0; d < D; ++d) {
+        const double* __restrict pv = P.v[d].data();
+        Real* __restrict qv = v[d].data();
+#pragma omp for simd schedule(static) nowait
+        for (std::size_t i = 0; i < count; ++i) qv[i] = Real(pv[i]);
+      }
+      if (eos && seven) {
+        Real* __restrict qp = prho2.data();
+        Real* __restrict qc = c.data();
+#pragma omp for simd schedule(static) nowait
+        for (std::size_t i = 0; i < count; ++i) {
+          const double r = prho[i];
+          qrho[i] = Real(r);
+          qp[i] = Real(e.pressure7(r) / (r * r));
+          qc[i] = Real(e.soundSpeed7(r, c0));
+        }
+      } else if (eos) {
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < count; ++i) {
+          const double r = prho[i];
+          qrho[i] = Real(r);
+          prho2[i] = Real(e.pressure(r) / (r * r));
+          c[i] = Real(e.soundSpeed(r));
+        }
+      } else {
+#pragma omp for simd schedule(static) nowait
+        for (std::size_t i = 0; i < count; ++i) qrho[i] = Real(prho[i]);
       }
       if (full) {
-        m[i] = Real(P.mass[i]);
-        fluid[i] = P.kind[i] == fluidKind ? Real(1) : Real(0);
+        const double* __restrict pm = P.mass.data();
+        const std::int32_t* __restrict pk = P.kind.data();
+        Real* __restrict qm = m.data();
+        Real* __restrict qf = fluid.data();
+#pragma omp for simd schedule(static) nowait
+        for (std::size_t i = 0; i < count; ++i) {
+          qm[i] = Real(pm[i]);
+          qf[i] = pk[i] == fluidKind ? Real(1) : Real(0);
+        }
       }
     }
     if (full) {
@@ -228,38 +265,105 @@ void dispatchKernel(KernelType t, double h, Fn&& fn) {
 }
 
 /// The target groups: runs of at most kGroup<D> active cells of one row
-/// along x that share one buffer (the union of their stencils). out[g] is
-/// the index into grid.activeCells() of group g's first cell; out.back()
-/// the number of active cells.
+/// along x that share one buffer (the union of their stencils), and their
+/// split among the threads.
+struct TargetGroups {
+  /// first[g]: the index into grid.activeCells() of group g's first cell;
+  /// first.back() the number of active cells.
+  std::vector<std::uint32_t> first;
+  /// Thread t of `threads` takes the groups split[t] .. split[t+1] - 1.
+  std::vector<std::uint32_t> split;
+  int threads = 0;
+  std::vector<double> work;  ///< each group's estimated work (cellGroups)
+  std::size_t bytes() const {
+    return (first.capacity() + split.capacity()) * sizeof(std::uint32_t) +
+           work.capacity() * sizeof(double);
+  }
+};
+
+/// The groups of the grid's order, and their split among `threads`
+/// threads into contiguous runs of about equal work. A run of the sorted
+/// order, so that each thread reads and writes mostly the particles whose
+/// fields it packed and integrates itself (those are split evenly by
+/// count, static schedules): with small dynamic chunks of groups instead,
+/// bench2d's buffer fills read lines from the other core's cache, and a
+/// step went 1.5x faster from one thread to two instead of 1.83x. The
+/// work of a group: each target runs the buffer's candidates padded to
+/// kSimdPad, plus ~20 lanes' worth of its own (the sums, its rates), and
+/// the fill copies each candidate once (~1/2 lane); a group whose stencil
+/// holds no fluid is skipped (1 per target). The two threads' busy times
+/// in the pair passes of a whole bench2d run come out equal; against a
+/// split by particle count its time to solution did not change measurably.
 template <int D>
-void cellGroups(const CellGrid<D>& grid, std::vector<std::uint32_t>& out) {
+void cellGroups(const CellGrid<D>& grid, const std::vector<std::uint32_t>& fluidBefore, int threads,
+                TargetGroups& out) {
   const auto& active = grid.activeCells();
   const std::int64_t nx = grid.dims()[0];
-  out.clear();
+  out.first.clear();
   std::int64_t key = -1;
   for (std::size_t k = 0; k < active.size(); ++k) {
     const std::int64_t c = active[k];
     const std::int64_t row = c / nx, x = c - row * nx;
     const std::int64_t g = row * ((nx + kGroup<D> - 1) / kGroup<D>)+x / kGroup<D>;
-    if (g != key) out.push_back(static_cast<std::uint32_t>(k));
+    if (g != key) out.first.push_back(static_cast<std::uint32_t>(k));
     key = g;
   }
-  out.push_back(static_cast<std::uint32_t>(active.size()));
+  out.first.push_back(static_cast<std::uint32_t>(active.size()));
+  const std::size_t ng = out.first.size() - 1;
+  const auto T = static_cast<std::size_t>(threads);
+  out.threads = threads;
+  out.split.assign(T + 1, static_cast<std::uint32_t>(ng));
+  out.split[0] = 0;
+  if (ng == 0) return;
+  std::vector<double>& work = out.work;
+  work.resize(ng);
+  const std::int64_t count = static_cast<std::int64_t>(ng);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t g = 0; g < count; ++g) {
+    const std::int64_t c0 = active[out.first[static_cast<std::size_t>(g)]];
+    const std::int64_t c1 = active[out.first[static_cast<std::size_t>(g) + 1] - 1];
+    const double targets = grid.cellStart(c1 + 1) - grid.cellStart(c0);
+    std::uint32_t candidates = 0;
+    bool wet = false;
+    grid.forEachStencilRun(c0, c1, kReach<D>, [&](std::uint32_t b, std::uint32_t e) {
+      candidates += e - b;
+      wet = wet || fluidBefore[e] != fluidBefore[b];
+    });
+    const double lanes = double((candidates + kSimdPad - 1) / kSimdPad * kSimdPad);
+    work[static_cast<std::size_t>(g)] = wet ? targets * (lanes + 20.0) + 0.5 * candidates : targets;
+  }
+  double total = 0;
+  for (const double w : work) total += w;
+  double sum = 0;
+  std::size_t t = 1;
+  for (std::size_t g = 0; g < ng && t < T; ++g) {
+    while (t < T && sum >= total * double(t) / double(T))
+      out.split[t++] = static_cast<std::uint32_t>(g);
+    sum += work[g];
+  }
 }
 
 /// Inside a parallel region: calls fn(first, last, begin, end) for each
-/// target group (its first and last cells and its particles), shared among
-/// the threads in small dynamic chunks (each particle's result depends only
-/// on its group's buffer, so the split does not change any bit).
+/// target group (its first and last cells and its particles), each thread
+/// its run of the split (an even split of the groups if the region runs
+/// another number of threads). Each particle's result depends only on its
+/// group's buffer, so the split does not change any bit. One call site of
+/// fn: with a second one (an omp for over the groups for the other case)
+/// g++ compiled the pair loops less well and both threads ran 20 % slower.
 template <int D, class Fn>
-void forEachGroup(const CellGrid<D>& grid, const std::vector<std::uint32_t>& groups, Fn&& fn) {
+void forEachGroup(const CellGrid<D>& grid, const TargetGroups& groups, Fn&& fn) {
   const auto& active = grid.activeCells();
-  const std::int64_t n = static_cast<std::int64_t>(groups.size()) - 1;
-#pragma omp for schedule(dynamic, 64)
-  for (std::int64_t k = 0; k < n; ++k) {
-    const std::int64_t first = active[groups[static_cast<std::size_t>(k)]];
-    const std::int64_t last = active[groups[static_cast<std::size_t>(k) + 1] - 1];
-    fn(first, last, grid.cellStart(first), grid.cellStart(last + 1));
+  const auto& first = groups.first;
+  const std::size_t T = static_cast<std::size_t>(omp_get_num_threads());
+  const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+  const std::size_t ng = first.size() - 1;
+  const bool own = T == static_cast<std::size_t>(groups.threads);
+  const std::size_t kb = own ? groups.split[t] : ng * t / T;
+  const std::size_t ke = own ? groups.split[t + 1] : ng * (t + 1) / T;
+  for (std::size_t k = kb; k < ke; ++k) {
+    const std::int64_t c0 = active[first[k]];
+    const std::int64_t c1 = active[first[k + 1] - 1];
+    fn(c0, c1, grid.cellStart(c0), grid.cellStart(c1 + 1));
   }
 }
 

@@ -43,7 +43,7 @@ std::int64_t CellGrid<D>::index(const std::array<int, D>& ijk) const {
 }
 
 template <int D>
-void CellGrid<D>::sort(const std::array<std::vector<double>, D>& x,
+bool CellGrid<D>::sort(const std::array<std::vector<double>, D>& x,
                        std::vector<std::uint32_t>& order) {
   const std::size_t n = x[0].size();
   cellIds_.resize(n);
@@ -55,7 +55,7 @@ void CellGrid<D>::sort(const std::array<std::vector<double>, D>& x,
   for (auto* v : {&hist_, &act_})
     if (v->size() < static_cast<std::size_t>(nt)) v->resize(static_cast<std::size_t>(nt));
   std::vector<std::uint32_t> blockSum(static_cast<std::size_t>(nt));
-  bool parallel = nt > 1;
+  bool parallel = nt > 1, outside = false;
 #pragma omp parallel num_threads(nt)
   {
     const std::size_t T = static_cast<std::size_t>(omp_get_num_threads());
@@ -65,7 +65,7 @@ void CellGrid<D>::sort(const std::array<std::vector<double>, D>& x,
     for (std::size_t i = b; i < e; ++i) {
       std::array<double, D> p;
       for (int d = 0; d < D; ++d) p[d] = x[d][i];
-      const std::int64_t c = cellOf(p);  // caller guarantees c >= 0
+      const std::int64_t c = cellOf(p);  // -1 outside: then cmin < 0
       cellIds_[i] = static_cast<std::uint32_t>(c);
       cmin = std::min(cmin, c);
       cmax = std::max(cmax, c);
@@ -80,10 +80,13 @@ void CellGrid<D>::sort(const std::array<std::vector<double>, D>& x,
       // do (the first sort, or fewer threads than the region asked for),
       // the serial sort below.
       std::int64_t span = 0;
-      for (std::size_t k = 0; k < T; ++k) span += std::max<std::int64_t>(0, hi[k] - lo[k] + 1);
+      for (std::size_t k = 0; k < T; ++k) {
+        span += std::max<std::int64_t>(0, hi[k] - lo[k] + 1);
+        outside = outside || lo[k] < 0;
+      }
       parallel = parallel && T == static_cast<std::size_t>(nt) && span <= 2 * ncells_ + 1024;
     }
-    if (parallel) {
+    if (parallel && !outside) {
       // 1. Each thread counts its block's particles per cell of its range.
       std::vector<std::uint32_t>& h = hist_[t];
       const std::int64_t width = hi[t] >= lo[t] ? hi[t] - lo[t] + 1 : 0;
@@ -91,50 +94,58 @@ void CellGrid<D>::sort(const std::array<std::vector<double>, D>& x,
       for (std::size_t i = b; i < e; ++i) ++h[cellIds_[i] - lo[t]];
 #pragma omp barrier
       // 2. Cell counts (threads split the cells), then their prefix sum.
-      auto countOf = [&](std::size_t k, std::int64_t c) -> std::uint32_t {
-        return c >= lo[k] && c <= hi[k] ? hist_[k][static_cast<std::size_t>(c - lo[k])] : 0u;
-      };
+      //    Each block's counts are added over the cells its range shares
+      //    with this thread's (most cells are in one block's range or in
+      //    none: a per-cell test of every block cost more than the sort).
       const std::int64_t c0 = ncells_ * std::int64_t(t) / std::int64_t(T);
       const std::int64_t c1 = ncells_ * std::int64_t(t + 1) / std::int64_t(T);
+      std::uint32_t* const cnt = start_.data() + 1;  // cnt[c] = start_[c + 1]
+      std::fill(cnt + c0, cnt + c1, 0u);
+      for (std::size_t k = 0; k < T; ++k) {
+        const std::int64_t a = std::max(c0, lo[k]), z = std::min(c1 - 1, hi[k]);
+        const std::uint32_t* hk = hist_[k].data();
+        for (std::int64_t c = a; c <= z; ++c) cnt[c] += hk[c - lo[k]];
+      }
       std::uint32_t sum = 0;
       std::vector<std::uint32_t>& mine = act_[t];
       mine.clear();
       for (std::int64_t c = c0; c < c1; ++c) {
-        std::uint32_t cnt = 0;
-        for (std::size_t k = 0; k < T; ++k) cnt += countOf(k, c);
-        if (cnt) mine.push_back(static_cast<std::uint32_t>(c));
-        start_[c + 1] = sum += cnt;
+        const std::uint32_t m = cnt[c];
+        if (m) mine.push_back(static_cast<std::uint32_t>(c));
+        cnt[c] = sum += m;
       }
       blockSum[t] = sum;
 #pragma omp barrier
       std::uint32_t before = 0;  // particles in the cells of the threads before
       for (std::size_t k = 0; k < t; ++k) before += blockSum[k];
       if (before)
-        for (std::int64_t c = c0; c < c1; ++c) start_[c + 1] += before;
+        for (std::int64_t c = c0; c < c1; ++c) cnt[c] += before;
 #pragma omp barrier
       // 3. The counts become cursors in place, each cell by the thread that
       //    summed it in step 2: the cell's start plus the particles of the
-      //    earlier blocks there (stable).
-      for (std::int64_t c = c0; c < c1; ++c) {
-        std::uint32_t run = start_[c];
-        for (std::size_t k = 0; k < T; ++k)
-          if (c >= lo[k] && c <= hi[k]) {
-            std::uint32_t& v = hist_[k][static_cast<std::size_t>(c - lo[k])];
-            const std::uint32_t cnt = v;
-            v = run;
-            run += cnt;
-          }
+      //    earlier blocks there (stable). The blocks from the last down, so
+      //    that the earlier blocks' counts are still counts.
+      for (std::size_t k = T; k-- > 0;) {
+        const std::int64_t a = std::max(c0, lo[k]), z = std::min(c1 - 1, hi[k]);
+        std::uint32_t* hk = hist_[k].data();
+        for (std::int64_t c = a; c <= z; ++c) {
+          std::uint32_t run = start_[c];
+          for (std::size_t j = 0; j < k; ++j)
+            if (c >= lo[j] && c <= hi[j]) run += hist_[j][static_cast<std::size_t>(c - lo[j])];
+          hk[c - lo[k]] = run;
+        }
       }
 #pragma omp barrier
       for (std::size_t i = b; i < e; ++i)
         order[h[cellIds_[i] - lo[t]]++] = static_cast<std::uint32_t>(i);
     }
   }
+  if (outside) return false;
   if (parallel) {
     active_.clear();
     for (std::size_t k = 0; k < static_cast<std::size_t>(nt); ++k)
       active_.insert(active_.end(), act_[k].begin(), act_[k].end());
-    return;
+    return true;
   }
   std::fill(start_.begin(), start_.end(), 0u);
   for (std::size_t i = 0; i < n; ++i) ++start_[cellIds_[i] + 1];
@@ -150,6 +161,7 @@ void CellGrid<D>::sort(const std::array<std::vector<double>, D>& x,
     const std::uint32_t c = cellIds_[order[k]];
     if (active_.empty() || active_.back() != c) active_.push_back(c);
   }
+  return true;
 }
 
 template class CellGrid<2>;

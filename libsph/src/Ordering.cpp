@@ -9,16 +9,9 @@ template <int D>
 void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s,
                    std::size_t& lostFluid, std::size_t& lostBoundary, LostParticle& last,
                    double t) {
+  // Called when the sort has found one outside (sortByCell), so no
+  // separate count first.
   const std::size_t n = P.size();
-  // Nearly always none has left: count them in parallel first.
-  std::size_t outside = 0;
-#pragma omp parallel for schedule(static) reduction(+ : outside)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::array<double, D> pos;
-    for (int d = 0; d < D; ++d) pos[d] = P.x[d][i];
-    if (grid.cellOf(pos) < 0) ++outside;
-  }
-  if (outside == 0) return;
   std::size_t keep = 0;
   std::vector<std::uint32_t>& order = s.order;
   order.clear();
@@ -48,9 +41,9 @@ void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s,
 }
 
 template <int D>
-void sortByCell(Particles<D>& P, CellGrid<D>& grid, OrderingScratch& s) {
+bool sortByCell(Particles<D>& P, CellGrid<D>& grid, OrderingScratch& s) {
   std::vector<std::uint32_t>& order = s.order;
-  grid.sort(P.x, order);
+  if (!grid.sort(P.x, order)) return false;
   const std::size_t n = P.size();
   auto permute = [&](auto& f, auto& tmp) {
     tmp.resize(n);
@@ -76,13 +69,14 @@ void sortByCell(Particles<D>& P, CellGrid<D>& grid, OrderingScratch& s) {
       permute(f, s.i32);
     }
   });
+  return true;
 }
 
 template void removeOutside<2>(Particles<2>&, const CellGrid<2>&, OrderingScratch&, std::size_t&,
                                std::size_t&, LostParticle&, double);
 template void removeOutside<3>(Particles<3>&, const CellGrid<3>&, OrderingScratch&, std::size_t&,
                                std::size_t&, LostParticle&, double);
-template void sortByCell<2>(Particles<2>&, CellGrid<2>&, OrderingScratch&);
-template void sortByCell<3>(Particles<3>&, CellGrid<3>&, OrderingScratch&);
+template bool sortByCell<2>(Particles<2>&, CellGrid<2>&, OrderingScratch&);
+template bool sortByCell<3>(Particles<3>&, CellGrid<3>&, OrderingScratch&);
 
 }  // namespace sph::detail

@@ -23,7 +23,8 @@ struct OrderingScratch {
 
 /// Removes the particles outside the grid, keeping the others in their
 /// order; adds the removed ones to lostFluid or lostBoundary by kind, and
-/// records the last one removed (at time t) in `last`.
+/// records the last one removed (at time t) in `last`. A serial pass: the
+/// step calls it only when sortByCell() has found a particle outside.
 template <int D>
 void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s,
                    std::size_t& lostFluid, std::size_t& lostBoundary, LostParticle& last, double t);
@@ -31,8 +32,9 @@ void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s,
 /// Sorts every field of the particles by cell (the grid's counting sort;
 /// stable, so equal cells keep their order), except the accelerations,
 /// which the rate evaluation that follows every sort sets. The double
-/// scratch s.f64 is left with one entry per particle.
+/// scratch s.f64 is left with one entry per particle. Returns false,
+/// changing nothing, if a particle is outside the grid (removeOutside()).
 template <int D>
-void sortByCell(Particles<D>& P, CellGrid<D>& grid, OrderingScratch& s);
+[[nodiscard]] bool sortByCell(Particles<D>& P, CellGrid<D>& grid, OrderingScratch& s);
 
 }  // namespace sph::detail

@@ -36,13 +36,17 @@ class Passes final : public PairPasses<D> {
     const Murnaghan& eos = prm.eos;
     const PairConsts pc = consts(prm);
     const bool diffuse = prm.diffuse;
+    const bool laminar = prm.visc2 != 0.0;  // the laminar terms are zero without viscosity
     const auto& g = prm.g;
-    double cmax = 0.0, mumax = 0.0, amax2 = 0.0;
+    // The largest density instead of the largest sound speed: c(rho) is
+    // increasing, so c(max rho) is the max of c, bit for bit (c0 r^3 for
+    // gamma = 7), for one EOS evaluation instead of one per particle.
+    double rhomax = -1.0, mumax = 0.0, amax2 = 0.0;
     Real gap2 = kFar;  // nearest fluid-boundary pair
     prepareBuffers();
-    const std::vector<std::uint32_t>& gr = groups(grid);  // before the threads start
+    const TargetGroups& gr = groups(grid);  // before the threads start
     dispatchKernel<D>(prm.kernel, prm.h, [&](const auto& kern) {
-#pragma omp parallel reduction(max : cmax, mumax, amax2) reduction(min : gap2)
+#pragma omp parallel reduction(max : rhomax, mumax, amax2) reduction(min : gap2)
       {
         NeighborBuffer<D>& B = buffer();
         forEachGroup<D>(
@@ -59,7 +63,7 @@ class Passes final : public PairPasses<D> {
               fillBuffer(B, grid, first, last, packed_, origin.data(), BufferFields{});
               for (std::uint32_t i = b; i < e; ++i) {
                 const Target<D> ti = target(pts, packed_, i, origin.data());
-                cmax = std::max(cmax, eos.soundSpeed(pts.rho[i]));
+                rhomax = std::max(rhomax, pts.rho[i]);
                 if (!pts.isFluid(i))
                   for (int d = 0; d < D; ++d) pts.a[d][i] = 0.0;
                 if (pts.isStructure(i)) {
@@ -80,8 +84,11 @@ class Passes final : public PairPasses<D> {
                   continue;
                 }
                 double acc[D], dr;
-                const Real mu = diffuse ? fluidRates<D, true>(kern, pc, B, ti, acc, dr)
-                                        : fluidRates<D, false>(kern, pc, B, ti, acc, dr);
+                const Real mu =
+                    laminar ? (diffuse ? fluidRates<D, true, true>(kern, pc, B, ti, acc, dr)
+                                       : fluidRates<D, false, true>(kern, pc, B, ti, acc, dr))
+                            : (diffuse ? fluidRates<D, true, false>(kern, pc, B, ti, acc, dr)
+                                       : fluidRates<D, false, false>(kern, pc, B, ti, acc, dr));
                 mumax = std::max(mumax, double(mu));
                 double a2 = 0.0;
                 for (int d = 0; d < D; ++d) {
@@ -97,6 +104,7 @@ class Passes final : public PairPasses<D> {
     });
     const double gap =
         gap2 < kFar ? std::sqrt(double(gap2)) : std::numeric_limits<double>::infinity();
+    const double cmax = rhomax > 0.0 ? eos.soundSpeed(rhomax) : 0.0;
     return {cmax, mumax, amax2, gap};
   }
 
@@ -104,7 +112,7 @@ class Passes final : public PairPasses<D> {
     const PairConsts pc = consts(prm);
     const bool diffuse = prm.diffuse;
     prepareBuffers();
-    const std::vector<std::uint32_t>& gr = groups(grid);  // before the threads start
+    const TargetGroups& gr = groups(grid);  // before the threads start
     dispatchKernel<D>(prm.kernel, prm.h, [&](const auto& kern) {
 #pragma omp parallel
       {
@@ -138,7 +146,7 @@ class Passes final : public PairPasses<D> {
                std::vector<double>& out) override {
     const PairConsts pc = consts(prm);
     prepareBuffers();
-    const std::vector<std::uint32_t>& gr = groups(grid);  // before the threads start
+    const TargetGroups& gr = groups(grid);  // before the threads start
     dispatchKernel<D>(prm.kernel, prm.h, [&](const auto& kern) {
 #pragma omp parallel
       {
@@ -159,7 +167,7 @@ class Passes final : public PairPasses<D> {
   std::size_t bytes() const override {
     std::size_t b = packed_.bytes();
     for (const auto& B : buffers_) b += B.bytes();
-    return b;
+    return b + groups_.bytes();
   }
 
  private:
@@ -169,10 +177,12 @@ class Passes final : public PairPasses<D> {
     const auto n = static_cast<std::size_t>(omp_get_max_threads());
     if (buffers_.size() < n) buffers_.resize(n);
   }
-  /// The target groups of the grid's current order (built once per order).
-  const std::vector<std::uint32_t>& groups(const CellGrid<D>& grid) {
-    if (groupsLayout_ != packed_.layout) {
-      cellGroups(grid, groups_);
+  /// The target groups of the grid's current order and their split among
+  /// the threads (built once per order and thread count).
+  const TargetGroups& groups(const CellGrid<D>& grid) {
+    const int threads = omp_get_max_threads();
+    if (groupsLayout_ != packed_.layout || groups_.threads != threads) {
+      cellGroups(grid, packed_.fluidBefore, threads, groups_);
       groupsLayout_ = packed_.layout;
     }
     return groups_;
@@ -183,7 +193,7 @@ class Passes final : public PairPasses<D> {
 
   Packed<D> packed_;                        // what the pair loops read
   std::vector<NeighborBuffer<D>> buffers_;  // one per thread
-  std::vector<std::uint32_t> groups_;       // cellGroups() of the last order
+  TargetGroups groups_;                     // cellGroups() of the last order
   std::uint64_t groupsLayout_ = ~std::uint64_t(0);
 };
 

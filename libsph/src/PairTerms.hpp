@@ -7,6 +7,7 @@
 /// with the density diffusion term (densityRate), the Shepard filter (3)-(4)
 /// (shepardDensity).
 #include <cmath>
+#include <cstring>
 #include <sph/Viscosity.hpp>
 
 #include "NeighborBuffers.hpp"
@@ -65,6 +66,96 @@ struct BufferView {
         m(B.m.data()) {}
 };
 
+/// The partial sums of a pair loop, one per SIMD lane: lane l sums the
+/// neighbours j = l (mod kSimdPad). The loops below run over whole chunks
+/// of kSimdPad neighbours (the buffers are padded to that), and laneSum()
+/// adds the lanes pairwise, 16 -> 8 -> 4 -> 2 -> 1. With `omp simd
+/// reduction` g++ 12 added the lanes one after the other in scalar code,
+/// which took a quarter of bench2d's full evaluation (perf annotate).
+struct alignas(64) Lanes {
+  Real v[kSimdPad];
+};
+static_assert(kSimdPad == 16, "laneReduce() halves 16 lanes");
+// g++'s vector extensions for the reductions: 16, 8 and 4 lanes.
+using V16 = Real __attribute__((vector_size(16 * sizeof(Real))));
+using V8 = Real __attribute__((vector_size(8 * sizeof(Real))));
+using V4 = Real __attribute__((vector_size(4 * sizeof(Real))));
+/// The operation laneReduce() combines the lanes with.
+enum class LaneOp { Sum, Max, Min };
+/// out = x op y, lane by lane (by reference: a vector passed by value to a
+/// function changes the ABI without AVX, which g++ warns about).
+template <LaneOp Op, class V>
+inline void combine(const V& x, const V& y, V& out) {
+  if constexpr (Op == LaneOp::Sum)
+    out = x + y;
+  else if constexpr (Op == LaneOp::Max)
+    out = y > x ? y : x;
+  else
+    out = y < x ? y : x;
+}
+/// The pairwise combination of the 16 lanes with Op (l with l + 8, then
+/// with l + 4, l + 2, l + 1), in registers: g++'s vector extensions, which
+/// it lowers to the variant's vector width. (Through memory, each half
+/// read back from a whole-vector store, it stalled on store forwarding.)
+template <LaneOp Op>
+inline Real laneReduce(const Lanes& a) {
+  V16 v;
+  std::memcpy(&v, a.v, sizeof v);
+  const V8 lo8 = __builtin_shufflevector(v, v, 0, 1, 2, 3, 4, 5, 6, 7);
+  const V8 hi8 = __builtin_shufflevector(v, v, 8, 9, 10, 11, 12, 13, 14, 15);
+  V8 s8;
+  combine<Op>(lo8, hi8, s8);
+  const V4 lo4 = __builtin_shufflevector(s8, s8, 0, 1, 2, 3);
+  const V4 hi4 = __builtin_shufflevector(s8, s8, 4, 5, 6, 7);
+  V4 s4;
+  combine<Op>(lo4, hi4, s4);
+  Real s0, s1, s;
+  combine<Op>(s4[0], s4[2], s0);
+  combine<Op>(s4[1], s4[3], s1);
+  combine<Op>(s0, s1, s);
+  return s;
+}
+/// laneSum() of four Lanes at once, into out[0..3], bit for bit the same:
+/// the same pairings, with the four halves packed into whole vectors at
+/// each level (a third of the shuffles and adds of four laneSum()s).
+inline void laneSums(const Lanes& a, const Lanes& b, const Lanes& c, const Lanes& d, Real* out) {
+  V16 v[4];
+  std::memcpy(&v[0], a.v, sizeof(V16));
+  std::memcpy(&v[1], b.v, sizeof(V16));
+  std::memcpy(&v[2], c.v, sizeof(V16));
+  std::memcpy(&v[3], d.v, sizeof(V16));
+  V8 h[4];  // lane l + lane l + 8
+  for (int k = 0; k < 4; ++k)
+    h[k] = __builtin_shufflevector(v[k], v[k], 0, 1, 2, 3, 4, 5, 6, 7) +
+           __builtin_shufflevector(v[k], v[k], 8, 9, 10, 11, 12, 13, 14, 15);
+  const V16 ab =
+      __builtin_shufflevector(h[0], h[1], 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const V16 cd =
+      __builtin_shufflevector(h[2], h[3], 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  // l + l + 4 within each: [a b] and [c d], 4 lanes each
+  const V8 ab4 = __builtin_shufflevector(ab, ab, 0, 1, 2, 3, 8, 9, 10, 11) +
+                 __builtin_shufflevector(ab, ab, 4, 5, 6, 7, 12, 13, 14, 15);
+  const V8 cd4 = __builtin_shufflevector(cd, cd, 0, 1, 2, 3, 8, 9, 10, 11) +
+                 __builtin_shufflevector(cd, cd, 4, 5, 6, 7, 12, 13, 14, 15);
+  const V16 q =
+      __builtin_shufflevector(ab4, cd4, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  // (0 + 2, 1 + 3) of each four, then their sum
+  const V8 p2 = __builtin_shufflevector(q, q, 0, 1, 4, 5, 8, 9, 12, 13) +
+                __builtin_shufflevector(q, q, 2, 3, 6, 7, 10, 11, 14, 15);
+  const V4 p1 =
+      __builtin_shufflevector(p2, p2, 0, 2, 4, 6) + __builtin_shufflevector(p2, p2, 1, 3, 5, 7);
+  for (int k = 0; k < 4; ++k) out[k] = p1[k];
+}
+inline Real laneSum(const Lanes& a) { return laneReduce<LaneOp::Sum>(a); }
+inline Real laneMax(const Lanes& a) { return laneReduce<LaneOp::Max>(a); }
+inline Real laneMin(const Lanes& a) { return laneReduce<LaneOp::Min>(a); }
+/// A Lanes with every lane `x`.
+inline Lanes lanesOf(Real x) {
+  Lanes a;
+  for (int l = 0; l < kSimdPad; ++l) a.v[l] = x;
+  return a;
+}
+
 template <int D, class K>
 inline PairTerms pairTerms(const K& kern, const PairConsts& pc, const BufferView<D>& b,
                            const Target<D>& ti, Real visc_i, std::size_t j) {
@@ -83,13 +174,16 @@ inline PairTerms pairTerms(const K& kern, const PairConsts& pc, const BufferView
   // (three divisions ran bench2d's full evaluation 7 % slower on one
   // thread). The product stays far inside float's range: r^2 < 3e30 even
   // for the padding (kFar), and densities are O(1e3).
-  const Real d1 = r2 + pc.eta2, rj = b.rho[j], rs = ti.rho + rj;
-  const Real inv = Real(1) / (d1 * rj * rs);
-  const Real invD1 = inv * rj * rs;                // 1 / (r^2 + eta^2)
-  const Real invRhoJ = inv * d1 * rs;              // 1 / rho_j
-  const Real invRhoBar = Real(2) * inv * d1 * rj;  // 1 / rhobar, rhobar = (rho_i + rho_j) / 2
-  t.mu = pc.h * t.vdx * invD1;                     // eq. (7), eta^2 = 0.01 h^2
-  t.pi = avPiOver(pc.q1, pc.q2, t.mu, t.vdx, Real(0.5) * (ti.c + b.c[j]), invRhoBar);
+  const Real d1 = r2 + pc.eta2, rj = b.rho[j], rs = ti.rho + rj, rr = rj * rs;
+  const Real inv = Real(1) / (d1 * rr), invd = inv * d1;
+  const Real invD1 = inv * rr;       // 1 / (r^2 + eta^2)
+  const Real invRhoJ = invd * rs;    // 1 / rho_j
+  const Real invRhoSum = invd * rj;  // 1 / (rho_i + rho_j) = 1 / (2 rhobar)
+  t.mu = pc.h * t.vdx * invD1;       // eq. (7), eta^2 = 0.01 h^2
+  // Pi_ij with cbar = (c_i + c_j) / 2 and 1 / rhobar = 2 / (rho_i + rho_j):
+  // the factors 1/2 and 2 cancel but on q1's term, exactly (powers of two),
+  // for two multiplications fewer.
+  t.pi = avPiOver(pc.q1 + pc.q1, pc.q2, t.mu, t.vdx, ti.c + b.c[j], invRhoSum);
   t.mF = b.m[j] * F;
   t.psum = ti.prho2 + b.prho2[j];
   t.vFr = t.mF * invRhoJ * r2 * invD1;
@@ -111,37 +205,50 @@ inline Real diffusionTerm(const PairConsts& pc, Real rho_i, Real rho_j, Real vFr
 }
 
 /// Momentum (5) with artificial viscosity (6)-(7), laminar viscosity
-/// (Morris et al. 1997) and continuity for one fluid particle over the
+/// (Morris et al. 1997; Laminar false when the viscosity is zero, which
+/// leaves out its terms) and continuity for one fluid particle over the
 /// buffer. Returns the max |mu_ij| for the time-step limit.
-template <int D, bool Diffuse, class K>
+template <int D, bool Diffuse, bool Laminar, class K>
 Real fluidRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B, const Target<D> ti,
                 double* acc, double& drho) {
   const Real visc_i = pc.visc2 / ti.rho;
   const BufferView<D> b(B);
   const Real* bf = B.fluid.data();
   const Real bvisc1 = pc.bvisc - Real(1);
-  Real ax = 0, ay = 0, az = 0, dr = 0, mm = 0;
+  Lanes ax{}, ay{}, az{}, dr{}, mm{};
   const std::size_t n = B.n;
-#pragma omp simd reduction(+ : ax, ay, az, dr) reduction(max : mm)
-  for (std::size_t j = 0; j < n; ++j) {
-    const PairTerms t = pairTerms<D>(kern, pc, b, ti, visc_i, j);
-    // Pi_ij times 1 for a fluid neighbour (bf = 1), boundary_viscosity otherwise.
-    const Real pi = t.pi * (pc.bvisc - bvisc1 * bf[j]);
-    const Real s = t.mF * (t.psum + pi);
-    dr += t.mF * t.vdx;
-    if constexpr (Diffuse)  // fluid neighbours only (bf = 1)
-      dr += bf[j] * diffusionTerm<D>(pc, ti.rho, b.rho[j], t.vFr, t.dx, t.dy, t.dz);
-    ax += t.lam * t.ux - s * t.dx;
-    ay += t.lam * t.uy - s * t.dy;
-    az += t.lam * t.uz - s * t.dz;
-    const Real amu = t.mF != Real(0) ? std::abs(t.mu) : Real(0);
-    mm = amu > mm ? amu : mm;
+  for (std::size_t j0 = 0; j0 < n; j0 += kSimdPad) {
+#pragma omp simd
+    for (int l = 0; l < kSimdPad; ++l) {
+      const std::size_t j = j0 + std::size_t(l);
+      const PairTerms t = pairTerms<D>(kern, pc, b, ti, visc_i, j);
+      // Pi_ij times 1 for a fluid neighbour (bf = 1), boundary_viscosity otherwise.
+      const Real pi = t.pi * (pc.bvisc - bvisc1 * bf[j]);
+      const Real s = t.mF * (t.psum + pi);
+      Real d = t.mF * t.vdx;
+      if constexpr (Diffuse)  // fluid neighbours only (bf = 1)
+        d += bf[j] * diffusionTerm<D>(pc, ti.rho, b.rho[j], t.vFr, t.dx, t.dy, t.dz);
+      dr.v[l] += d;
+      if constexpr (Laminar) {
+        ax.v[l] += t.lam * t.ux - s * t.dx;
+        ay.v[l] += t.lam * t.uy - s * t.dy;
+        if constexpr (D == 3) az.v[l] += t.lam * t.uz - s * t.dz;
+      } else {
+        ax.v[l] -= s * t.dx;
+        ay.v[l] -= s * t.dy;
+        if constexpr (D == 3) az.v[l] -= s * t.dz;
+      }
+      const Real amu = t.mF != Real(0) ? std::abs(t.mu) : Real(0);
+      mm.v[l] = amu > mm.v[l] ? amu : mm.v[l];
+    }
   }
-  acc[0] = ax;
-  acc[1] = ay;
-  if constexpr (D == 3) acc[2] = az;
-  drho = dr;
-  return mm;
+  Real sums[4];
+  laneSums(ax, ay, az, dr, sums);  // az is zero in 2D
+  acc[0] = sums[0];
+  acc[1] = sums[1];
+  if constexpr (D == 3) acc[2] = sums[2];
+  drho = sums[3];
+  return laneMax(mm);
 }
 
 /// For a structure particle s: the pair terms of eq. (5) with its fluid
@@ -155,36 +262,41 @@ void structureRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& 
   const BufferView<D> b(B);
   const Real* bf = B.fluid.data();
   const Real bvisc = pc.bvisc;  // every pair here is fluid-boundary
-  Real px = 0, py = 0, pz = 0, qx = 0, qy = 0, qz = 0, dr = 0, g2 = kFar;
+  Lanes px{}, py{}, pz{}, qx{}, qy{}, qz{}, dr{}, g2 = lanesOf(kFar);
   const std::size_t n = B.n;
-#pragma omp simd reduction(+ : px, py, pz, qx, qy, qz, dr) reduction(min : g2)
-  for (std::size_t j = 0; j < n; ++j) {
-    const PairTerms t = pairTerms<D>(kern, pc, b, ti, visc_i, j);
-    const Real f = bf[j];  // 1 for fluid neighbours, 0 otherwise: exact masking
-    const Real r2 = f != Real(0) ? t.dx * t.dx + t.dy * t.dy + t.dz * t.dz : kFar;
-    g2 = r2 < g2 ? r2 : g2;
-    const Real mF = t.mF * f;
-    const Real sp = mF * t.psum;
-    const Real sv = mF * t.pi * bvisc;
-    const Real lam = t.lam * f;
-    dr += mF * t.vdx;
-    px -= sp * t.dx;
-    py -= sp * t.dy;
-    pz -= sp * t.dz;
-    qx += lam * t.ux - sv * t.dx;
-    qy += lam * t.uy - sv * t.dy;
-    qz += lam * t.uz - sv * t.dz;
+  for (std::size_t j0 = 0; j0 < n; j0 += kSimdPad) {
+#pragma omp simd
+    for (int l = 0; l < kSimdPad; ++l) {
+      const std::size_t j = j0 + std::size_t(l);
+      const PairTerms t = pairTerms<D>(kern, pc, b, ti, visc_i, j);
+      const Real f = bf[j];  // 1 for fluid neighbours, 0 otherwise: exact masking
+      const Real r2 = f != Real(0) ? t.dx * t.dx + t.dy * t.dy + t.dz * t.dz : kFar;
+      g2.v[l] = r2 < g2.v[l] ? r2 : g2.v[l];
+      const Real mF = t.mF * f;
+      const Real sp = mF * t.psum;
+      const Real sv = mF * t.pi * bvisc;
+      const Real lam = t.lam * f;
+      dr.v[l] += mF * t.vdx;
+      px.v[l] -= sp * t.dx;
+      py.v[l] -= sp * t.dy;
+      qx.v[l] += lam * t.ux - sv * t.dx;
+      qy.v[l] += lam * t.uy - sv * t.dy;
+      if constexpr (D == 3) {
+        pz.v[l] -= sp * t.dz;
+        qz.v[l] += lam * t.uz - sv * t.dz;
+      }
+    }
   }
-  accP[0] = px;
-  accP[1] = py;
-  accV[0] = qx;
-  accV[1] = qy;
+  accP[0] = laneSum(px);
+  accP[1] = laneSum(py);
+  accV[0] = laneSum(qx);
+  accV[1] = laneSum(qy);
   if constexpr (D == 3) {
-    accP[2] = pz;
-    accV[2] = qz;
+    accP[2] = laneSum(pz);
+    accV[2] = laneSum(qz);
   }
-  drho = dr;
-  gap2 = g2;
+  drho = laneSum(dr);
+  gap2 = laneMin(g2);
 }
 
 /// Continuity, drho_i/dt = sum_j m_j (v_i - v_j) . grad W_ij; a boundary
@@ -207,30 +319,34 @@ double densityRate(const K kern, const PairConsts pc, const NeighborBuffer<D>& B
   const Real* brho = B.rho.data();
   const Real x0 = ti.x[0], x1 = ti.x[1], x2 = ti.x[2];
   const Real v0 = ti.v[0], v1 = ti.v[1], v2 = ti.v[2];
-  Real dr = 0, g2 = kFar;
+  Lanes dr{}, g2 = lanesOf(kFar);
   const std::size_t n = B.n;
-#pragma omp simd reduction(+ : dr) reduction(min : g2)
-  for (std::size_t j = 0; j < n; ++j) {
-    const Real dx = x0 - bx[j];
-    const Real dy = x1 - by[j];
-    const Real dz = D == 3 ? x2 - bz[j] : Real(0);
-    const Real r2 = dx * dx + dy * dy + dz * dz;
-    if constexpr (Gap) {
-      const Real rf = bf[j] != Real(0) ? r2 : kFar;
-      g2 = rf < g2 ? rf : g2;
-    }
-    const Real r = std::sqrt(r2);
-    const Real F = r2 < pc.supp2 ? kern.F(r) : Real(0);
-    const Real vdx =
-        (v0 - bvx[j]) * dx + (v1 - bvy[j]) * dy + (D == 3 ? (v2 - bvz[j]) * dz : Real(0));
-    dr += (FluidOnly ? bm[j] * bf[j] : bm[j]) * F * vdx;
-    if constexpr (Diffuse) {
-      const Real vFr = bm[j] * F * r2 / (brho[j] * (r2 + pc.eta2));  // one division
-      dr += bf[j] * diffusionTerm<D>(pc, ti.rho, brho[j], vFr, dx, dy, dz);
+  for (std::size_t j0 = 0; j0 < n; j0 += kSimdPad) {
+#pragma omp simd
+    for (int l = 0; l < kSimdPad; ++l) {
+      const std::size_t j = j0 + std::size_t(l);
+      const Real dx = x0 - bx[j];
+      const Real dy = x1 - by[j];
+      const Real dz = D == 3 ? x2 - bz[j] : Real(0);
+      const Real r2 = dx * dx + dy * dy + dz * dz;
+      if constexpr (Gap) {
+        const Real rf = bf[j] != Real(0) ? r2 : kFar;
+        g2.v[l] = rf < g2.v[l] ? rf : g2.v[l];
+      }
+      const Real r = std::sqrt(r2);
+      const Real F = r2 < pc.supp2 ? kern.F(r) : Real(0);
+      const Real vdx =
+          (v0 - bvx[j]) * dx + (v1 - bvy[j]) * dy + (D == 3 ? (v2 - bvz[j]) * dz : Real(0));
+      Real d = (FluidOnly ? bm[j] * bf[j] : bm[j]) * F * vdx;
+      if constexpr (Diffuse) {
+        const Real vFr = bm[j] * F * r2 / (brho[j] * (r2 + pc.eta2));  // one division
+        d += bf[j] * diffusionTerm<D>(pc, ti.rho, brho[j], vFr, dx, dy, dz);
+      }
+      dr.v[l] += d;
     }
   }
-  if constexpr (Gap) *gap2 = g2;
-  return dr;
+  if constexpr (Gap) *gap2 = laneMin(g2);
+  return laneSum(dr);
 }
 
 /// Shepard filter, eqs. (3)-(4): rho_i = sum m_j W_ij / sum (m_j / rho_j) W_ij.
@@ -243,19 +359,22 @@ double shepardDensity(const K kern, const PairConsts pc, const NeighborBuffer<D>
   const Real* bm = B.m.data();
   const Real* brho = B.rho.data();
   const Real x0 = ti.x[0], x1 = ti.x[1], x2 = ti.x[2];
-  Real num = 0, den = 0;
+  Lanes num{}, den{};
   const std::size_t n = B.n;
-#pragma omp simd reduction(+ : num, den)
-  for (std::size_t j = 0; j < n; ++j) {
-    const Real dx = x0 - bx[j];
-    const Real dy = x1 - by[j];
-    const Real dz = D == 3 ? x2 - bz[j] : Real(0);
-    const Real r2 = dx * dx + dy * dy + dz * dz;
-    const Real w = r2 < pc.supp2 ? kern.W(std::sqrt(r2)) : Real(0);
-    num += bm[j] * w;
-    den += bm[j] / brho[j] * w;
+  for (std::size_t j0 = 0; j0 < n; j0 += kSimdPad) {
+#pragma omp simd
+    for (int l = 0; l < kSimdPad; ++l) {
+      const std::size_t j = j0 + std::size_t(l);
+      const Real dx = x0 - bx[j];
+      const Real dy = x1 - by[j];
+      const Real dz = D == 3 ? x2 - bz[j] : Real(0);
+      const Real r2 = dx * dx + dy * dy + dz * dz;
+      const Real w = r2 < pc.supp2 ? kern.W(std::sqrt(r2)) : Real(0);
+      num.v[l] += bm[j] * w;
+      den.v[l] += bm[j] / brho[j] * w;
+    }
   }
-  return double(num) / double(den);
+  return double(laneSum(num)) / double(laneSum(den));
 }
 
 template <int D>

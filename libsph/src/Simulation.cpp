@@ -49,6 +49,54 @@ struct Simulation<D>::Impl {
 };
 
 namespace {
+constexpr std::int32_t kFluidKind = static_cast<std::int32_t>(Kind::Fluid);
+constexpr std::int32_t kStructureKind = static_cast<std::int32_t>(Kind::Structure);
+
+/// The integrated density of particle i, from r (its density advanced by
+/// its rate): the fluid's r; a boundary particle's max(rho0, r) where the
+/// integrator advances its density, else its density unchanged (where the
+/// boundary model sets it: BoundaryModel::setsGhostDensities(), for the
+/// particles with a ghost node, Particles::hasGhost()). Over raw arrays and
+/// branch-free, so that the drift's and the correction's loops vectorise.
+template <int D>
+struct DensityRule {
+  const std::int32_t* kind;
+  const double *g0, *g1, *g2;
+  bool ghostsSet;
+  double rho0;
+  DensityRule(const Particles<D>& P, const BoundaryModel<D>& bm, double rho0_)
+      : kind(P.kind.data()),
+        g0(P.ghost[0].data()),
+        g1(P.ghost[1].data()),
+        g2(P.ghost[D - 1].data()),
+        ghostsSet(bm.setsGhostDensities()),
+        rho0(rho0_) {}
+  double operator()(std::size_t i, double rho, double r) const {
+    double g = 0.0;  // as Particles::hasGhost()
+    g += g0[i] * g0[i];
+    g += g1[i] * g1[i];
+    if constexpr (D == 3) g += g2[i] * g2[i];
+    const bool integrates = !(ghostsSet & (g > 0.0));
+    const double clamped = rho0 < r ? r : rho0;  // std::max(rho0, r)
+    const double boundary = integrates ? clamped : rho;
+    return kind[i] == kFluidKind ? r : boundary;
+  }
+};
+
+/// Inside a parallel region: v += h a for the fluid particles (a kick),
+/// each field over raw arrays so that it vectorises; no barrier at the end.
+template <int D>
+void kickFluid(Particles<D>& P, double h) {
+  const std::size_t n = P.size();
+  const std::int32_t* __restrict kind = P.kind.data();
+  for (int d = 0; d < D; ++d) {
+    double* __restrict v = P.v[d].data();
+    const double* __restrict a = P.a[d].data();
+#pragma omp for simd schedule(static) nowait
+    for (std::size_t i = 0; i < n; ++i) v[i] = kind[i] == kFluidKind ? v[i] + h * a[i] : v[i];
+  }
+}
+
 template <int D>
 bool anyStructure(const Particles<D>& P) {
   return std::any_of(P.kind.begin(), P.kind.end(), [](std::int32_t k) {
@@ -98,7 +146,8 @@ void Simulation<D>::init() {
     }
   }
   updateGates();
-  sortByCell(pts_, grid_, impl_->ordering);
+  if (!sortByCell(pts_, grid_, impl_->ordering))  // checked above
+    throw Error("domain: a particle starts outside [domain]");
   impl_->structures = anyStructure(pts_);
   computeRates();
 }
@@ -204,11 +253,8 @@ double Simulation<D>::beginStep() {
     const Lap lap(times_.integrate);
     updateGates();
     // 1. Kick: v^{n+1/2} = v^n + dt/2 a^n.
-    const std::size_t n = pts_.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      if (pts_.isFluid(i))
-        for (int d = 0; d < D; ++d) pts_.v[d][i] += half * pts_.a[d][i];
+#pragma omp parallel
+    kickFluid(pts_, half);
   }
   // 2. Continuity at x^n with v^{n+1/2} (the density must be advanced with
   //    the half-step velocity: rates taken from one simultaneous evaluation
@@ -228,17 +274,24 @@ void Simulation<D>::drift(StructureDrift structure) {
   const double rho0 = eos_.rho0;
   const BoundaryModel<D>& bm = *impl_->boundary;
   // 3. Drift: x^{n+1} = x^n + dt v^{n+1/2}, rho* = rho^n + dt drho(x^n).
+  //    Loops over raw arrays, one field at a time, so that they vectorise.
   const bool placed = structure == StructureDrift::Placed;
   const std::size_t n = pts_.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!(placed && pts_.isStructure(i)))
-      for (int d = 0; d < D; ++d) pts_.x[d][i] += dt * pts_.v[d][i];
-    const double r = pts_.rho[i] + dt * pts_.drho[i];
-    if (pts_.isFluid(i))
-      pts_.rho[i] = r;
-    else if (bm.integratesDensity(pts_, i))
-      pts_.rho[i] = std::max(rho0, r);
+  const std::int32_t* __restrict kind = pts_.kind.data();
+#pragma omp parallel
+  {
+    for (int d = 0; d < D; ++d) {
+      double* __restrict x = pts_.x[d].data();
+      const double* __restrict v = pts_.v[d].data();
+#pragma omp for simd schedule(static) nowait
+      for (std::size_t i = 0; i < n; ++i)
+        x[i] = placed && kind[i] == kStructureKind ? x[i] : x[i] + dt * v[i];
+    }
+    double* __restrict rho = pts_.rho.data();
+    const double* __restrict drho = pts_.drho.data();
+    const DensityRule<D> integrated(pts_, bm, rho0);
+#pragma omp for simd schedule(static) nowait
+    for (std::size_t i = 0; i < n; ++i) rho[i] = integrated(i, rho[i], rho[i] + dt * drho[i]);
   }
   t_ = lands ? stop : t_ + dt;
   ++nsteps_;
@@ -254,8 +307,13 @@ void Simulation<D>::endStep() {
   const BoundaryModel<D>& bm = *I.boundary;
   {
     const Lap lap(times_.order);
-    removeOutside(pts_, grid_, I.ordering, lost_fluid_, lost_boundary_, lastLost_, t_);
-    sortByCell(pts_, grid_, I.ordering);
+    // The sort finds particles that left the domain (rarely any): they are
+    // removed, and the rest sorted.
+    if (!sortByCell(pts_, grid_, I.ordering)) {
+      removeOutside(pts_, grid_, I.ordering, lost_fluid_, lost_boundary_, lastLost_, t_);
+      if (!sortByCell(pts_, grid_, I.ordering))
+        throw Error("simulation: a particle outside the domain after removing those outside");
+    }
     ++I.layout;
   }
   // 4. Forces at x^{n+1} with rho*, and the continuity rate at x^{n+1};
@@ -267,16 +325,17 @@ void Simulation<D>::endStep() {
   computeRates();
   const std::size_t m = pts_.size();
   std::optional<Lap> lap(std::in_place, times_.integrate);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < m; ++i) {
-    const double r = pts_.rho[i] + half * (pts_.drho[i] - drhoLeft[i]);
-    if (pts_.isFluid(i)) {
-      pts_.rho[i] = r;
-      // 5. Kick: v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}.
-      for (int d = 0; d < D; ++d) pts_.v[d][i] += half * pts_.a[d][i];
-    } else if (bm.integratesDensity(pts_, i)) {
-      pts_.rho[i] = std::max(rho0, r);
-    }
+#pragma omp parallel
+  {
+    double* __restrict rho = pts_.rho.data();
+    const double* __restrict drho = pts_.drho.data();
+    const double* __restrict left = drhoLeft.data();
+    const DensityRule<D> integrated(pts_, bm, rho0);
+#pragma omp for simd schedule(static) nowait
+    for (std::size_t i = 0; i < m; ++i)
+      rho[i] = integrated(i, rho[i], rho[i] + half * (drho[i] - left[i]));
+    // 5. Kick: v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}.
+    kickFluid(pts_, half);
   }
   lap.reset();
   // 6. The Shepard filter every N steps.

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <set>
 #include <sph/NeighborGrid.hpp>
@@ -27,7 +28,7 @@ void compareWithBruteForce(unsigned seed) {
   }
   sph::CellGrid<D> grid(dom, h);
   std::vector<std::uint32_t> order;
-  grid.sort(x, order);
+  ASSERT_TRUE(grid.sort(x, order));
   // Apply the permutation as the solver does.
   std::array<std::vector<double>, D> s;
   for (int d = 0; d < D; ++d) {
@@ -123,7 +124,7 @@ void parallelSortIsStable(unsigned seed) {
       for (std::size_t i = 0; i < n; ++i) want[i] = static_cast<std::uint32_t>(i);
       std::stable_sort(want.begin(), want.end(),
                        [&](std::uint32_t a, std::uint32_t b) { return cellOf(a) < cellOf(b); });
-      grid.sort(x, order);
+      ASSERT_TRUE(grid.sort(x, order));
       ASSERT_EQ(order, want) << threads << " threads, round " << round;
       std::vector<std::uint32_t> active;
       for (std::size_t k = 0; k < n; ++k)
@@ -143,5 +144,33 @@ void parallelSortIsStable(unsigned seed) {
   }
   omp_set_num_threads(before);
 }
+// A particle outside the domain (or at NaN): the sort says so and leaves the
+// cells of the last sort as they were, at one thread and at two.
+TEST(CellGrid, SortRefusesAParticleOutside) {
+  sph::Box dom;
+  dom.min = {0.0, 0.0, 0.0};
+  dom.max = {1.0, 1.0, 0.0};
+  sph::CellGrid<2> grid(dom, 0.1);
+  std::array<std::vector<double>, 2> x;
+  for (int k = 0; k < 200; ++k) {
+    x[0].push_back(0.005 * k);
+    x[1].push_back(0.5);
+  }
+  std::vector<std::uint32_t> order;
+  ASSERT_TRUE(grid.sort(x, order));
+  const std::vector<std::uint32_t> starts = grid.starts(), active = grid.activeCells();
+  const int before = omp_get_max_threads();
+  for (int threads : {1, 2})
+    for (double bad : {-0.01, 1.5, std::numeric_limits<double>::quiet_NaN()}) {
+      omp_set_num_threads(threads);
+      auto y = x;
+      y[1][150] = bad;
+      EXPECT_FALSE(grid.sort(y, order)) << threads << " threads, y = " << bad;
+      EXPECT_EQ(grid.starts(), starts);
+      EXPECT_EQ(grid.activeCells(), active);
+    }
+  omp_set_num_threads(before);
+}
+
 TEST(CellGrid, ParallelSortIsStable2D) { parallelSortIsStable<2>(3); }
 TEST(CellGrid, ParallelSortIsStable3D) { parallelSortIsStable<3>(4); }

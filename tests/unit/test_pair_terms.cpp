@@ -93,8 +93,8 @@ TEST(PairTerms, MomentumOfAPairIsEqualAndOpposite) {
   const PairConsts pc = consts(0.1, 0.02, 1e-3, 0.0, 0.0);
   const sph::CubicSpline<2, Real> kern(kH);
   double ai[2], aj[2], di, dj;
-  fluidRates<2, false>(kern, pc, buffer({j}, o, E), targetOf(i, o, E), ai, di);
-  fluidRates<2, false>(kern, pc, buffer({i}, o, E), targetOf(j, o, E), aj, dj);
+  fluidRates<2, false, true>(kern, pc, buffer({j}, o, E), targetOf(i, o, E), ai, di);
+  fluidRates<2, false, true>(kern, pc, buffer({i}, o, E), targetOf(j, o, E), aj, dj);
   for (int d = 0; d < 2; ++d) {
     ASSERT_GT(std::abs(ai[d]), 1e-3);
     // Single precision: a few float roundings of each term.
@@ -104,6 +104,33 @@ TEST(PairTerms, MomentumOfAPairIsEqualAndOpposite) {
   EXPECT_GT(di, 0.0);
   EXPECT_GT(dj, 0.0);
   EXPECT_NEAR(di / j.m, dj / i.m, 1e-5 * di / j.m);
+}
+
+// Without viscosity the full evaluation leaves the laminar terms out
+// (Laminar = false): the same rates as with them at zero viscosity, to the
+// float rounding of a different contraction of the sums (each term once).
+TEST(PairTerms, WithoutViscosityTheLaminarTermsAreLeftOut) {
+  const auto E = eos();
+  std::vector<Neighbour> nb;
+  for (int a = -2; a <= 2; ++a)
+    for (int b = -2; b <= 2; ++b)
+      if (a || b)
+        nb.push_back({0.01 * a + 0.001 * b, 0.01 * b, 0.1 * a, -0.1 * b, 1000.0 + a, 0.1, 1});
+  const Neighbour i{0.0, 0.0, 0.3, -0.4, 1002.0, 0.1, 1};
+  const double o[2] = {i.x, i.y};
+  const PairConsts pc = consts(0.1, 0.02, 0.0, 0.0, 0.0);
+  const sph::WendlandC2<2, Real> kern(kH);
+  double a1[2], a0[2], d1, d0;
+  const Real mu1 =
+      fluidRates<2, false, true>(kern, pc, buffer(nb, o, E), targetOf(i, o, E), a1, d1);
+  const Real mu0 =
+      fluidRates<2, false, false>(kern, pc, buffer(nb, o, E), targetOf(i, o, E), a0, d0);
+  for (int d = 0; d < 2; ++d) {
+    ASSERT_GT(std::abs(a1[d]), 1e-3);
+    EXPECT_NEAR(a0[d], a1[d], 1e-5 * std::abs(a1[d])) << d;  // 24 float terms, 1e-7 each
+  }
+  EXPECT_EQ(d0, d1);  // continuity is the same sum
+  EXPECT_EQ(mu0, mu1);
 }
 
 // Continuity with every particle moving alike: no density change, exactly.

@@ -15,20 +15,26 @@ struct Murnaghan {
 
   /// Eq. (1): p = k0 ((rho/rho0)^gamma - 1).
   double pressure(double rho) const {
+    if (gamma == 7.0) return pressure7(rho);
+    return k0 * (std::pow(rho / rho0, gamma) - 1.0);
+  }
+  /// pressure() for gamma = 7 (the usual case), without pow: r^7 = r^6 r.
+  double pressure7(double rho) const {
     const double r = rho / rho0;
-    if (gamma == 7.0) {  // the usual case, without pow: r^7 = r^4 r^2 r
-      const double r2 = r * r;
-      return k0 * (r2 * r2 * r2 * r - 1.0);
-    }
-    return k0 * (std::pow(r, gamma) - 1.0);
+    const double r2 = r * r;
+    return k0 * (r2 * r2 * r2 * r - 1.0);
   }
   /// Inverse of eq. (1): rho = rho0 (1 + p/k0)^(1/gamma).
   double density(double p) const { return rho0 * std::pow(1.0 + p / k0, 1.0 / gamma); }
   /// c = sqrt(dp/drho) = c0 (rho/rho0)^((gamma-1)/2).
   double soundSpeed(double rho) const {
+    if (gamma == 7.0) return soundSpeed7(rho, c0());
+    return c0() * std::pow(rho / rho0, 0.5 * (gamma - 1.0));
+  }
+  /// soundSpeed() for gamma = 7, with c0() given (a loop's constant).
+  double soundSpeed7(double rho, double c0v) const {
     const double r = rho / rho0;
-    if (gamma == 7.0) return c0() * r * r * r;
-    return c0() * std::pow(r, 0.5 * (gamma - 1.0));
+    return c0v * r * r * r;
   }
   /// Eq. (2): c0 = sqrt(gamma k0 / rho0).
   double c0() const { return std::sqrt(gamma * k0 / rho0); }

@@ -35,9 +35,12 @@ class CellGrid {
   }
 
   /// Counting sort by cell (stable): fills `order` so that the sorted
-  /// particle k is the old particle order[k], and the cell ranges. All
-  /// positions must be inside the domain.
-  void sort(const std::array<std::vector<double>, D>& x, std::vector<std::uint32_t>& order);
+  /// particle k is the old particle order[k], and the cell ranges. Returns
+  /// false, the cell ranges left as they were, if a position is outside
+  /// the domain (or NaN): the caller removes it and sorts again (the check
+  /// comes free with the cells the sort computes).
+  [[nodiscard]] bool sort(const std::array<std::vector<double>, D>& x,
+                          std::vector<std::uint32_t>& order);
 
   std::int64_t cellCount() const { return ncells_; }
   /// The cells holding particles, in increasing order (set by sort()).
