@@ -49,6 +49,27 @@ class Passes final : public PairPasses<D> {
 #pragma omp parallel reduction(max : rhomax, mumax, amax2) reduction(min : gap2)
       {
         NeighborBuffer<D>& B = buffer();
+        // The fluid targets' lanes, reduced eight at a time (laneSums8):
+        // the acceleration's and the continuity rate's. The max |mu_ij|
+        // stays in lanes (mm) until the thread's targets are done.
+        SumBatch<D + 1> batch;
+        Lanes mm{};
+        auto flush = [&] {
+          Real s[D + 1][SumBatch<D + 1>::kSize];
+          batch.sums(s);
+          for (int k = 0; k < batch.n; ++k) {
+            const std::uint32_t i = batch.index[k];
+            double a2 = 0.0;
+            for (int d = 0; d < D; ++d) {
+              const double acc = double(s[d][k]) + g[d];
+              pts.a[d][i] = acc;
+              a2 += acc * acc;
+            }
+            pts.drho[i] = s[D][k];
+            amax2 = std::max(amax2, a2);
+          }
+          batch.n = 0;
+        };
         forEachGroup<D>(
             grid, gr, [&](std::int64_t first, std::int64_t last, std::uint32_t b, std::uint32_t e) {
               if (packed_.fluidBefore[e] == packed_.fluidBefore[b] &&
@@ -83,23 +104,26 @@ class Passes final : public PairPasses<D> {
                   gap2 = std::min(gap2, g2);
                   continue;
                 }
-                double acc[D], dr;
-                const Real mu =
-                    laminar ? (diffuse ? fluidRates<D, true, true>(kern, pc, B, ti, acc, dr)
-                                       : fluidRates<D, false, true>(kern, pc, B, ti, acc, dr))
-                            : (diffuse ? fluidRates<D, true, false>(kern, pc, B, ti, acc, dr)
-                                       : fluidRates<D, false, false>(kern, pc, B, ti, acc, dr));
-                mumax = std::max(mumax, double(mu));
-                double a2 = 0.0;
-                for (int d = 0; d < D; ++d) {
-                  acc[d] += g[d];
-                  pts.a[d][i] = acc[d];
-                  a2 += acc[d] * acc[d];
+                batch.add(i);
+                Lanes* acc[D];
+                for (int d = 0; d < D; ++d) acc[d] = &batch.lanes(d);
+                Lanes& dr = batch.lanes(D);
+                if (laminar) {
+                  if (diffuse)
+                    fluidLanes<D, true, true>(kern, pc, B, ti, acc, dr, mm);
+                  else
+                    fluidLanes<D, false, true>(kern, pc, B, ti, acc, dr, mm);
+                } else {
+                  if (diffuse)
+                    fluidLanes<D, true, false>(kern, pc, B, ti, acc, dr, mm);
+                  else
+                    fluidLanes<D, false, false>(kern, pc, B, ti, acc, dr, mm);
                 }
-                pts.drho[i] = dr;
-                amax2 = std::max(amax2, a2);
+                if (batch.full()) flush();
               }
             });
+        flush();
+        mumax = std::max(mumax, double(laneMax(mm)));  // the max of each target's
       }
     });
     const double gap =

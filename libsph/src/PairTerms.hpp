@@ -146,6 +146,59 @@ inline void laneSums(const Lanes& a, const Lanes& b, const Lanes& c, const Lanes
       __builtin_shufflevector(p2, p2, 0, 2, 4, 6) + __builtin_shufflevector(p2, p2, 1, 3, 5, 7);
   for (int k = 0; k < 4; ++k) out[k] = p1[k];
 }
+/// laneSum() of eight Lanes at once, out[k] = laneSum(in[k]) bit for bit:
+/// the same pairings, two targets' halves packed into one vector at the
+/// first level, four at the second, eight at the third. 16 shuffles and 8
+/// adds for eight sums, where laneSums() takes about as many for four and
+/// eight one after the other wait on each other (the reductions after each
+/// target's loop were 10 % of bench2d's run in perf; the full evaluation
+/// batches its fluid targets' lanes: SumBatch. The continuity pass, one sum
+/// per target, did not gain from it.)
+inline void laneSums8(const Lanes* in, Real* out) {
+  V16 v[8];
+  for (int k = 0; k < 8; ++k) std::memcpy(&v[k], in[k].v, sizeof(V16));
+  V16 a[4];  // [h_2k, h_2k+1], h(l) = lane l + lane l + 8, l < 8
+  for (int k = 0; k < 4; ++k)
+    a[k] = __builtin_shufflevector(v[2 * k], v[2 * k + 1], 0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19,
+                                   20, 21, 22, 23) +
+           __builtin_shufflevector(v[2 * k], v[2 * k + 1], 8, 9, 10, 11, 12, 13, 14, 15, 24, 25, 26,
+                                   27, 28, 29, 30, 31);
+  V16 b[2];  // [q_4k .. q_4k+3], q(l) = h(l) + h(l + 4), l < 4
+  for (int k = 0; k < 2; ++k)
+    b[k] = __builtin_shufflevector(a[2 * k], a[2 * k + 1], 0, 1, 2, 3, 8, 9, 10, 11, 16, 17, 18, 19,
+                                   24, 25, 26, 27) +
+           __builtin_shufflevector(a[2 * k], a[2 * k + 1], 4, 5, 6, 7, 12, 13, 14, 15, 20, 21, 22,
+                                   23, 28, 29, 30, 31);
+  // [p_0 .. p_7], p(l) = q(l) + q(l + 2), l < 2; then p(0) + p(1)
+  const V16 c = __builtin_shufflevector(b[0], b[1], 0, 1, 4, 5, 8, 9, 12, 13, 16, 17, 20, 21, 24,
+                                        25, 28, 29) +
+                __builtin_shufflevector(b[0], b[1], 2, 3, 6, 7, 10, 11, 14, 15, 18, 19, 22, 23, 26,
+                                        27, 30, 31);
+  const V8 d = __builtin_shufflevector(c, c, 0, 2, 4, 6, 8, 10, 12, 14) +
+               __builtin_shufflevector(c, c, 1, 3, 5, 7, 9, 11, 13, 15);
+  for (int k = 0; k < 8; ++k) out[k] = d[k];
+}
+
+/// The lanes of up to kSize targets' sums, Q per target, gathered so that
+/// laneSums8() reduces them together: a pass adds a target (add()), writes
+/// its lanes into lanes(q), and when the batch is full (or its targets are
+/// done) sums() gives each target's Q sums, the bits of laneSum().
+template <int Q>
+struct SumBatch {
+  static constexpr int kSize = 8;
+  Lanes q[Q][kSize] = {};  // zero: the unused slots of a partial batch sum zero
+  std::uint32_t index[kSize] = {};
+  int n = 0;
+  bool full() const { return n == kSize; }
+  /// A slot for target i; its lanes are then lanes(q) for each q < Q.
+  void add(std::uint32_t i) { index[n++] = i; }
+  Lanes& lanes(int k) { return q[k][n - 1]; }
+  /// out[k][s] = laneSum of quantity k of slot s, for s < n.
+  void sums(Real (&out)[Q][kSize]) const {
+    for (int k = 0; k < Q; ++k) laneSums8(q[k], out[k]);
+  }
+};
+
 inline Real laneSum(const Lanes& a) { return laneReduce<LaneOp::Sum>(a); }
 inline Real laneMax(const Lanes& a) { return laneReduce<LaneOp::Max>(a); }
 inline Real laneMin(const Lanes& a) { return laneReduce<LaneOp::Min>(a); }
@@ -207,15 +260,17 @@ inline Real diffusionTerm(const PairConsts& pc, Real rho_i, Real rho_j, Real vFr
 /// Momentum (5) with artificial viscosity (6)-(7), laminar viscosity
 /// (Morris et al. 1997; Laminar false when the viscosity is zero, which
 /// leaves out its terms) and continuity for one fluid particle over the
-/// buffer. Returns the max |mu_ij| for the time-step limit.
+/// buffer, as lanes (Lanes): *acc[d] of the acceleration's component d
+/// (less gravity), dr of the continuity rate; `mm` keeps each lane's max
+/// |mu_ij| (for the time-step limit) over this and earlier targets.
 template <int D, bool Diffuse, bool Laminar, class K>
-Real fluidRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B, const Target<D> ti,
-                double* acc, double& drho) {
+void fluidLanes(const K kern, const PairConsts pc, const NeighborBuffer<D>& B, const Target<D> ti,
+                Lanes* const* acc, Lanes& odr, Lanes& omm) {
   const Real visc_i = pc.visc2 / ti.rho;
   const BufferView<D> b(B);
   const Real* bf = B.fluid.data();
   const Real bvisc1 = pc.bvisc - Real(1);
-  Lanes ax{}, ay{}, az{}, dr{}, mm{};
+  Lanes ax{}, ay{}, az{}, dr{}, mm = omm;  // locals: the outputs might alias the buffer
   const std::size_t n = B.n;
   for (std::size_t j0 = 0; j0 < n; j0 += kSimdPad) {
 #pragma omp simd
@@ -242,6 +297,22 @@ Real fluidRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B, c
       mm.v[l] = amu > mm.v[l] ? amu : mm.v[l];
     }
   }
+  *acc[0] = ax;
+  *acc[1] = ay;
+  if constexpr (D == 3) *acc[2] = az;
+  odr = dr;
+  omm = mm;
+}
+
+/// fluidLanes() for one target, its sums reduced: the acceleration (less
+/// gravity), the continuity rate, and the max |mu_ij| for the time-step
+/// limit. (The passes batch their targets' reductions instead.)
+template <int D, bool Diffuse, bool Laminar, class K>
+Real fluidRates(const K kern, const PairConsts pc, const NeighborBuffer<D>& B, const Target<D> ti,
+                double* acc, double& drho) {
+  Lanes ax, ay, az{}, dr, mm{};
+  Lanes* const a[3] = {&ax, &ay, &az};
+  fluidLanes<D, Diffuse, Laminar>(kern, pc, B, ti, a, dr, mm);
   Real sums[4];
   laneSums(ax, ay, az, dr, sums);  // az is zero in 2D
   acc[0] = sums[0];

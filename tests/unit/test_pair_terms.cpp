@@ -186,4 +186,48 @@ TEST(PairTerms, DensityDiffusionVanishesInHydrostaticBalance) {
   EXPECT_GT(std::abs(uniform), 1e-3);
 }
 
+// The batched reductions give each target's sums the bits of one at a
+// time: laneSums8 against laneSum (and laneSums, four at once), over lanes
+// of mixed signs and magnitudes, where another order of the adds would
+// round differently; SumBatch keeps its slots' targets.
+TEST(PairTerms, BatchedLaneSumsHaveTheBitsOfSingleOnes) {
+  Lanes in[8];
+  std::uint32_t state = 12345u;
+  auto next = [&state] {  // a fixed LCG: the test is the same every run
+    state = state * 1664525u + 1013904223u;
+    return Real(int(state >> 8) - (1 << 23)) * Real(1e-6);
+  };
+  for (auto& a : in)
+    for (int l = 0; l < kSimdPad; ++l) a.v[l] = next() * (l % 3 == 0 ? Real(1e4) : Real(1));
+  Real out[8];
+  laneSums8(in, out);
+  bool someRoundingDiffers = false;
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_EQ(out[k], laneSum(in[k])) << k;
+    Real serial = 0;
+    for (int l = 0; l < kSimdPad; ++l) serial += in[k].v[l];
+    someRoundingDiffers = someRoundingDiffers || serial != out[k];
+  }
+  EXPECT_TRUE(someRoundingDiffers);  // the lanes do tell one order of adds from another
+  Real four[4];
+  laneSums(in[4], in[5], in[6], in[7], four);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(four[k], out[4 + k]) << k;
+
+  SumBatch<2> batch;
+  for (std::uint32_t i = 0; i < 3; ++i) {
+    batch.add(10 + i);
+    batch.lanes(0) = in[i];
+    batch.lanes(1) = in[7 - i];
+  }
+  EXPECT_FALSE(batch.full());
+  Real s[2][SumBatch<2>::kSize];
+  batch.sums(s);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(batch.index[k], std::uint32_t(10 + k));
+    EXPECT_EQ(s[0][k], out[k]);
+    EXPECT_EQ(s[1][k], out[7 - k]);
+  }
+  for (int k = 3; k < SumBatch<2>::kSize; ++k) EXPECT_EQ(s[0][k], Real(0));  // unused slots
+}
+
 }  // namespace
