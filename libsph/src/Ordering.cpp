@@ -1,5 +1,8 @@
 #include "Ordering.hpp"
 
+#include <omp.h>
+
+#include <algorithm>
 #include <bit>
 #include <type_traits>
 
@@ -45,30 +48,80 @@ bool sortByCell(Particles<D>& P, CellGrid<D>& grid, OrderingScratch& s) {
   std::vector<std::uint32_t>& order = s.order;
   if (!grid.sort(P.x, order)) return false;
   const std::size_t n = P.size();
-  auto permute = [&](auto& f, auto& tmp) {
-    tmp.resize(n);
-#pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < n; ++k) tmp[k] = f[order[k]];
-    f.swap(tmp);
-  };
-  P.forEachField([&](auto& f) {
-    using T = typename std::decay_t<decltype(f)>::value_type;
-    if constexpr (std::is_same_v<T, double>) {
-      for (int d = 0; d < D; ++d)
-        if (&f == &P.a[d]) return;  // not carried: the next evaluation sets it
-      permute(f, s.f64);
-    } else if constexpr (std::is_same_v<T, std::int64_t>) {
-      // Through the double scratch bit for bit: one scratch array fewer.
-      std::vector<double>& tmp = s.f64;
-      tmp.resize(n);
-#pragma omp parallel for schedule(static)
-      for (std::size_t k = 0; k < n; ++k) tmp[k] = std::bit_cast<double>(f[order[k]]);
-#pragma omp parallel for schedule(static)
-      for (std::size_t k = 0; k < n; ++k) f[k] = std::bit_cast<std::int64_t>(tmp[k]);
-    } else {
-      permute(f, s.i32);
+  s.f64.resize(n);
+  s.i32.resize(n);
+  // The particles come sorted from the last step, and most stay in their
+  // cells: order[k] == k but in a few runs (bench2d: 70-100 % of the
+  // indices stay, in up to ~50 runs), and only those are moved. For k in a
+  // run order[k] is in a run too (a permutation), so each field is
+  // gathered from its unchanged self into the scratch over the runs, and
+  // copied back after a barrier. The threads split the runs' total length.
+  const int nt = omp_get_max_threads();
+  s.threadRuns.resize(static_cast<std::size_t>(nt));
+#pragma omp parallel num_threads(nt)
+  {
+    const std::size_t T = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    auto& mine = s.threadRuns[t];
+    mine.clear();
+    const std::size_t b = n * t / T, e = n * (t + 1) / T;
+    for (std::size_t k = b; k < e;) {
+      if (order[k] == k) {
+        ++k;
+        continue;
+      }
+      const std::size_t a = k;
+      while (k < e && order[k] != k) ++k;
+      mine.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(k)});
     }
-  });
+#pragma omp barrier
+#pragma omp single
+    {
+      s.runs.clear();
+      for (std::size_t k = 0; k < T; ++k)
+        s.runs.insert(s.runs.end(), s.threadRuns[k].begin(), s.threadRuns[k].end());
+    }  // (implicit barrier)
+    std::size_t moved = 0;
+    for (const auto& r : s.runs) moved += r[1] - r[0];
+    const std::size_t lo = moved * t / T, hi = moved * (t + 1) / T;
+    // fn(a, b) over this thread's share [lo, hi) of the runs' indices.
+    auto forShare = [&](auto&& fn) {
+      std::size_t at = 0;  // indices of the runs before r
+      for (const auto& r : s.runs) {
+        const std::size_t len = r[1] - r[0];
+        const std::size_t a = std::max(at, lo), z = std::min(at + len, hi);
+        if (a < z) fn(r[0] + (a - at), r[0] + (z - at));
+        at += len;
+        if (at >= hi) break;
+      }
+    };
+    // Each field through a scratch array of type S (to: to S, from: back).
+    auto permute = [&](auto* f, auto* tmp, auto to, auto from) {
+      forShare([&](std::size_t a, std::size_t z) {
+        for (std::size_t k = a; k < z; ++k) tmp[k] = to(f[order[k]]);
+      });
+#pragma omp barrier
+      forShare([&](std::size_t a, std::size_t z) {
+        for (std::size_t k = a; k < z; ++k) f[k] = from(tmp[k]);
+      });
+    };
+    auto same = [](auto x) { return x; };
+    P.forEachField([&](auto& f) {
+      using V = typename std::decay_t<decltype(f)>::value_type;
+      if constexpr (std::is_same_v<V, double>) {
+        for (int d = 0; d < D; ++d)
+          if (&f == &P.a[d]) return;  // not carried: the next evaluation sets it
+        permute(f.data(), s.f64.data(), same, same);
+      } else if constexpr (std::is_same_v<V, std::int64_t>) {
+        // Through the double scratch bit for bit: one scratch array fewer.
+        permute(
+            f.data(), s.f64.data(), [](std::int64_t x) { return std::bit_cast<double>(x); },
+            [](double x) { return std::bit_cast<std::int64_t>(x); });
+      } else {
+        permute(f.data(), s.i32.data(), same, same);
+      }
+    });
+  }
   return true;
 }
 

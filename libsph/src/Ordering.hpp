@@ -3,6 +3,7 @@
 /// Particle ordering: particles leave the set when they leave the domain's
 /// grid, and the rest are kept sorted by cell (the pair loops read each
 /// cell's particles as one contiguous run).
+#include <array>
 #include <cstdint>
 #include <sph/NeighborGrid.hpp>
 #include <sph/Particles.hpp>
@@ -16,8 +17,14 @@ struct OrderingScratch {
   std::vector<std::uint32_t> order;
   std::vector<double> f64;  // also carries the 64-bit integers, bit for bit
   std::vector<std::int32_t> i32;
+  /// The runs [first, last) of indices k with order[k] != k (sortByCell()),
+  /// per thread, then all of them.
+  std::vector<std::vector<std::array<std::uint32_t, 2>>> threadRuns;
+  std::vector<std::array<std::uint32_t, 2>> runs;
   std::size_t bytes() const {
-    return order.capacity() * 4 + f64.capacity() * 8 + i32.capacity() * 4;
+    std::size_t b = order.capacity() * 4 + f64.capacity() * 8 + i32.capacity() * 4;
+    for (const auto& r : threadRuns) b += r.capacity() * 8;
+    return b + runs.capacity() * 8;
   }
 };
 
@@ -31,8 +38,10 @@ void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s,
 
 /// Sorts every field of the particles by cell (the grid's counting sort;
 /// stable, so equal cells keep their order), except the accelerations,
-/// which the rate evaluation that follows every sort sets. The double
-/// scratch s.f64 is left with one entry per particle. Returns false,
+/// which the rate evaluation that follows every sort sets. Only the runs
+/// of particles whose index changes are moved (most keep theirs from one
+/// step to the next). The double scratch s.f64 is left with one entry per
+/// particle. Returns false,
 /// changing nothing, if a particle is outside the grid (removeOutside()).
 template <int D>
 [[nodiscard]] bool sortByCell(Particles<D>& P, CellGrid<D>& grid, OrderingScratch& s);

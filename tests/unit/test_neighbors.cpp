@@ -8,6 +8,8 @@
 #include <set>
 #include <sph/NeighborGrid.hpp>
 
+#include "Ordering.hpp"
+
 namespace {
 
 template <int D>
@@ -86,6 +88,75 @@ TEST(CellGrid, OutsideIsMinusOne) {
   EXPECT_EQ(g.cellOf({0.5, 1.0}), -1);
   EXPECT_EQ(g.cellOf({0.05, 0.15}), 10);  // x fastest: (0, 1) -> 0 + 1 * 10
 }
+
+// sortByCell moves only the runs of particles whose index changes: every
+// field must still end up where the plain permutation puts it (order[k]
+// to k), the particles stably sorted by cell, at any thread count, over
+// rounds in which a few particles change cells.
+template <int D>
+void sortByCellMovesEveryField(unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  sph::Box dom;
+  for (int d = 0; d < D; ++d) {
+    dom.min[d] = 0.0;
+    dom.max[d] = 1.0;
+  }
+  const int before = omp_get_max_threads();
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    sph::Particles<D> P;
+    for (int i = 0; i < 3000; ++i) {
+      std::array<double, D> pos, ghost;
+      for (int d = 0; d < D; ++d) pos[d] = u(rng), ghost[d] = -0.001 * i - d;
+      P.push(pos, 1000.0 + i, 0.5 * i, static_cast<sph::Kind>(i % 3), i % 7, ghost);
+      for (int d = 0; d < D; ++d) P.v[d].back() = 0.25 * i + d;
+      P.drho.back() = -2.0 * i;
+    }
+    sph::CellGrid<D> grid(dom, 0.05);
+    sph::detail::OrderingScratch scratch;
+    for (int round = 0; round < 4; ++round) {
+      const sph::Particles<D> was = P;
+      std::vector<std::uint32_t> want(P.size());
+      for (std::size_t i = 0; i < want.size(); ++i) want[i] = static_cast<std::uint32_t>(i);
+      auto cellOf = [&](const sph::Particles<D>& Q, std::size_t i) {
+        std::array<double, D> p;
+        for (int d = 0; d < D; ++d) p[d] = Q.x[d][i];
+        return grid.cellOf(p);
+      };
+      std::stable_sort(want.begin(), want.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return cellOf(was, a) < cellOf(was, b);
+      });
+      ASSERT_TRUE(sph::detail::sortByCell(P, grid, scratch));
+      std::size_t stayed = 0;
+      for (std::size_t k = 0; k < P.size(); ++k) {
+        const std::size_t j = want[k];
+        stayed += j == k;
+        ASSERT_EQ(P.id[k], was.id[j]) << threads << " threads, round " << round << ", k " << k;
+        for (int d = 0; d < D; ++d) {
+          ASSERT_EQ(P.x[d][k], was.x[d][j]);
+          ASSERT_EQ(P.v[d][k], was.v[d][j]);
+          ASSERT_EQ(P.ghost[d][k], was.ghost[d][j]);
+        }
+        ASSERT_EQ(P.rho[k], was.rho[j]);
+        ASSERT_EQ(P.drho[k], was.drho[j]);
+        ASSERT_EQ(P.mass[k], was.mass[j]);
+        ASSERT_EQ(P.kind[k], was.kind[j]);
+        ASSERT_EQ(P.group[k], was.group[j]);
+      }
+      if (round > 0) {  // sorted before: most stay, some move
+        EXPECT_GT(stayed, P.size() / 4) << round;
+        EXPECT_LT(stayed, P.size()) << round;
+      }
+      for (std::size_t k = 0; k < P.size(); k += 100)  // a few change cells
+        for (int d = 0; d < D; ++d)
+          P.x[d][k] = std::clamp(P.x[d][k] + 0.1 * (u(rng) - 0.5), 0.0, 0.999);
+    }
+  }
+  omp_set_num_threads(before);
+}
+TEST(Ordering, SortByCellMovesEveryFieldWithItsParticle2D) { sortByCellMovesEveryField<2>(5); }
+TEST(Ordering, SortByCellMovesEveryFieldWithItsParticle3D) { sortByCellMovesEveryField<3>(6); }
 
 }  // namespace
 
