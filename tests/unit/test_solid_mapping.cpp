@@ -283,6 +283,45 @@ TEST(SolidMapping, MalformedGmshFilesAreErrors) {
                          "9999, which no node block defines"),
             std::string::npos)
       << unknown;
+  // $PhysicalNames right after $EndMeshFormat, where PETSc reads it: a name
+  // not in quotes from its start made PETSc copy a negative length (ASan,
+  // the fuzz target's find), a long one would overrun its 130 bytes, a
+  // count the file does not hold would be allocated.
+  const std::string quote = errorOf(corpus + "petsc_crash_physical_name.msh");
+  EXPECT_NE(quote.find("petsc_crash_physical_name.msh:6: error: a physical name is not one "
+                       "name in double quotes"),
+            std::string::npos)
+      << quote;
+  auto withNames = [](const std::string& file, const std::vector<std::string>& names) {
+    std::ifstream src(SPHFSI_SOURCE_DIR "/fuzz/corpus/mesh/square_v22.msh");
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(src, l);) lines.push_back(l);
+    const std::string path = std::filesystem::temp_directory_path().string() + "/" + file;
+    std::ofstream out(path);
+    bool skip = false;  // the file's own names
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      skip = skip || lines[k] == "$PhysicalNames";
+      if (!skip) out << lines[k] << "\n";
+      if (lines[k] == "$EndPhysicalNames") skip = false;
+      if (lines[k] == "$EndMeshFormat") {
+        out << "$PhysicalNames\n";
+        for (const std::string& n : names) out << n << "\n";
+        out << "$EndPhysicalNames\n";
+      }
+    }
+    return path;
+  };
+  // As Gmsh writes them: read.
+  EXPECT_NO_THROW(
+      fsi::readGmshMesh(withNames("names_ok.msh", {"1", "2 7 \"gate: rubber\""}), 2, 1));
+  const std::string longName =
+      errorOf(withNames("names_long.msh", {"1", "2 7 \"" + std::string(128, 'a') + "\""}));
+  EXPECT_NE(longName.find("names_long.msh:6: error: a physical name is longer than Gmsh's 127"),
+            std::string::npos)
+      << longName;
+  const std::string many = errorOf(withNames("names_many.msh", {"2000000000", "2 7 \"a\""}));
+  EXPECT_NE(many.find("names_many.msh:"), std::string::npos) << many;
+  EXPECT_NE(many.find(": error: "), std::string::npos) << many;
   const auto start = std::chrono::steady_clock::now();
   const fsi::SolidMesh m = fsi::readGmshMesh(corpus + "physical_names_count.msh", 2, 1);
   const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;

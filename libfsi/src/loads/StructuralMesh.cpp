@@ -253,10 +253,33 @@ StructuralMesh readMsh(std::istream& in, const std::string& path, int dim) {
       b.elementLine.push_back(lineNo);
     }
   };
+  // PETSc's reader (the elastic solid's, after checkGmsh) reads a
+  // $PhysicalNames section that follows $EndMeshFormat, and copies each name
+  // from its first quote to its last (or to a ':') into 130 bytes: an entry
+  // that is not `dim tag "name"` of at most 127 characters made it copy a
+  // negative length or past the buffer (the mesh fuzz target), and a count
+  // the file does not hold, allocate that many. Such a section is an error.
+  bool namesNext = false;  // the section after $EndMeshFormat
   while (std::getline(in, line)) {
     ++lineNo;
     const std::string s = trim(line);
-    if (s == "$MeshFormat") {
+    const bool names = namesNext && s == "$PhysicalNames";
+    if (!s.empty()) namesNext = s == "$EndMeshFormat";
+    if (names) {
+      const std::size_t n = count(integers(next()), 0, "physical name count");
+      for (std::size_t j = 0; j < n; ++j) {
+        std::istringstream e(next());
+        std::int64_t edim = 0, tag = 0;
+        std::string name;
+        if (!(e >> edim >> tag) || !std::getline(e >> std::ws, name))
+          fail(lineNo, "a physical name line is not: dimension tag \"name\"");
+        name = trim(name);
+        if (name.size() < 2 || name.front() != '"' || name.find('"', 1) != name.size() - 1)
+          fail(lineNo, "a physical name is not one name in double quotes");
+        if (name.size() - 2 > 127)
+          fail(lineNo, "a physical name is longer than Gmsh's 127 characters");
+      }
+    } else if (s == "$MeshFormat") {
       std::istringstream f(next());
       double version = 0;
       int binary = 0;
