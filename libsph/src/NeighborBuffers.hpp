@@ -193,50 +193,96 @@ struct BufferFields {
   bool v = true, fluid = true, rho = true, thermo = true;  // thermo: p / rho^2 and c
 };
 
-/// Copies the stencil of `cell` into the buffer (the fields `f` names and
-/// the positions, relative to `origin`), and pads it to a multiple of
-/// kSimdPad with massless far-away entries. Runs are short (a few cells),
-/// so each field is copied in whole kSimdPad-wide chunks (one vector move
-/// each); what a chunk writes past a run's end is overwritten by the next
-/// run, and the padding too is written a whole chunk at a time.
+/// Copies the runs [b, e) of Packed P one after the other into buffer B:
+/// every field the flags name and the positions relative to `origin`, in
+/// one loop per run (a loop per field and run cost as much in loop
+/// overhead as in copying: bench2d's 2D runs are ~24 particles). Whole
+/// kSimdPad-wide chunks: what a chunk writes past a run's end is
+/// overwritten by the next run or the padding. The positions are the
+/// particles' own arrays, without padding: near their end, one by one.
+template <int D, bool V, bool Fluid, bool Rho, bool Thermo>
+void copyRuns(NeighborBuffer<D>& B, const Packed<D>& P, const double* origin,
+              const std::array<std::uint32_t, 2>* runs, int nruns) {
+  std::size_t n = 0;
+  for (int r = 0; r < nruns; ++r) {
+    const std::uint32_t b = runs[r][0];
+    const std::size_t len = runs[r][1] - b, avail = P.n - b;
+    Real* __restrict bx[D];
+    const double* __restrict px[D];
+    Real* __restrict bv[D];
+    const Real* __restrict pv[D];
+    for (int d = 0; d < D; ++d) {
+      bx[d] = B.x[d].data() + n;
+      px[d] = P.x[d] + b;
+      bv[d] = B.v[d].data() + n;
+      pv[d] = P.v[d].data() + b;
+    }
+    Real* __restrict bm = B.m.data() + n;
+    Real* __restrict bf = B.fluid.data() + n;
+    Real* __restrict brho = B.rho.data() + n;
+    Real* __restrict bp = B.prho2.data() + n;
+    Real* __restrict bc = B.c.data() + n;
+    const Real* __restrict pm = P.m.data() + b;
+    const Real* __restrict pf = P.fluid.data() + b;
+    const Real* __restrict prho = P.rho.data() + b;
+    const Real* __restrict pp = P.prho2.data() + b;
+    const Real* __restrict pc = P.c.data() + b;
+    auto others = [&](std::size_t k) {  // the padded fields, one chunk from k
+#pragma omp simd
+      for (int l = 0; l < kSimdPad; ++l) {
+        const std::size_t i = k + std::size_t(l);
+        if constexpr (V)
+          for (int d = 0; d < D; ++d) bv[d][i] = pv[d][i];
+        bm[i] = pm[i];
+        if constexpr (Fluid) bf[i] = pf[i];
+        if constexpr (Rho) brho[i] = prho[i];
+        if constexpr (Thermo) {
+          bp[i] = pp[i];
+          bc[i] = pc[i];
+        }
+      }
+    };
+    std::size_t k = 0;
+    for (; k < len && k + kSimdPad <= avail; k += kSimdPad) {
+#pragma omp simd
+      for (int l = 0; l < kSimdPad; ++l)
+        for (int d = 0; d < D; ++d)
+          bx[d][k + std::size_t(l)] = Real(px[d][k + std::size_t(l)] - origin[d]);
+      others(k);
+    }
+    for (std::size_t i = k; i < len; ++i)
+      for (int d = 0; d < D; ++d) bx[d][i] = Real(px[d][i] - origin[d]);
+    for (; k < len; k += kSimdPad) others(k);
+    n += len;
+  }
+}
+
+/// Copies the stencil of the cells first..last into the buffer (the fields
+/// `f` names and the positions, relative to `origin`: copyRuns()), and pads
+/// it to a multiple of kSimdPad with massless far-away entries.
 template <int D>
 void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t first,
                 std::int64_t last, const Packed<D>& P, const double* origin, BufferFields f) {
-  std::size_t total = 0;
-  grid.forEachStencilRun(first, last, kReach<D>,
-                         [&](std::uint32_t b, std::uint32_t e) { total += e - b; });
-  B.ensure(total + 2 * kSimdPad);
-  auto copy = [](Real* __restrict dst, const Real* __restrict src, std::size_t len) {
-    for (std::size_t k = 0; k < len; k += kSimdPad)
-#pragma omp simd
-      for (int l = 0; l < kSimdPad; ++l) dst[k + l] = src[k + l];
-  };
-  // The positions are the particles' own arrays, without padding: whole
-  // chunks up to their end, then one by one.
-  auto copyRelative = [](Real* __restrict dst, const double* __restrict src, double o,
-                         std::size_t len, std::size_t avail) {
-    std::size_t k = 0;
-    for (; k < len && k + kSimdPad <= avail; k += kSimdPad)
-#pragma omp simd
-      for (int l = 0; l < kSimdPad; ++l) dst[k + l] = Real(src[k + l] - o);
-    for (; k < len; ++k) dst[k] = Real(src[k] - o);
-  };
+  constexpr int kMaxRuns = D == 2 ? 2 * kReach<D> + 1 : (2 * kReach<D> + 1) * (2 * kReach<D> + 1);
+  std::array<std::array<std::uint32_t, 2>, kMaxRuns> runs;
+  int nruns = 0;
   std::size_t n = 0;
   grid.forEachStencilRun(first, last, kReach<D>, [&](std::uint32_t b, std::uint32_t e) {
-    const std::size_t len = e - b;
-    for (int d = 0; d < D; ++d) {
-      copyRelative(B.x[d].data() + n, P.x[d] + b, origin[d], len, P.n - b);
-      if (f.v) copy(B.v[d].data() + n, P.v[d].data() + b, len);
-    }
-    copy(B.m.data() + n, P.m.data() + b, len);
-    if (f.fluid) copy(B.fluid.data() + n, P.fluid.data() + b, len);
-    if (f.rho) copy(B.rho.data() + n, P.rho.data() + b, len);
-    if (f.thermo) {
-      copy(B.prho2.data() + n, P.prho2.data() + b, len);
-      copy(B.c.data() + n, P.c.data() + b, len);
-    }
-    n += len;
+    runs[static_cast<std::size_t>(nruns++)] = {b, e};
+    n += e - b;
   });
+  B.ensure(n + 2 * kSimdPad);
+  const auto* r = runs.data();
+  if (f.v && f.fluid && f.rho && f.thermo)  // the full evaluation
+    copyRuns<D, true, true, true, true>(B, P, origin, r, nruns);
+  else if (f.v && f.fluid && f.rho && !f.thermo)  // continuity with diffusion
+    copyRuns<D, true, true, true, false>(B, P, origin, r, nruns);
+  else if (f.v && f.fluid && !f.rho && !f.thermo)  // continuity
+    copyRuns<D, true, true, false, false>(B, P, origin, r, nruns);
+  else if (!f.v && !f.fluid && f.rho && !f.thermo)  // Shepard
+    copyRuns<D, false, false, true, false>(B, P, origin, r, nruns);
+  else  // (no pass asks for these) every field
+    copyRuns<D, true, true, true, true>(B, P, origin, r, nruns);
   auto pad = [n](std::vector<Real>& field, Real value) {
     Real* __restrict dst = field.data() + n;
 #pragma omp simd

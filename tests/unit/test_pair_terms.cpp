@@ -6,6 +6,7 @@
 #include <sph/Eos.hpp>
 #include <vector>
 
+#include "Ordering.hpp"
 #include "PairTerms.hpp"
 
 namespace {
@@ -229,5 +230,76 @@ TEST(PairTerms, BatchedLaneSumsHaveTheBitsOfSingleOnes) {
   }
   for (int k = 3; k < SumBatch<2>::kSize; ++k) EXPECT_EQ(s[0][k], Real(0));  // unused slots
 }
+
+// fillBuffer against a plain copy: for cells across the grid (the last
+// ones reach the end of the particle arrays, whose positions are not
+// padded), each pass's fields, the positions relative to the origin, the
+// padding (massless and far away) up to a multiple of kSimdPad.
+template <int D>
+void fillBufferCopiesTheStencil(unsigned seed) {
+  std::uint32_t state = seed;
+  auto next = [&state] {
+    state = state * 1664525u + 1013904223u;
+    return double(state >> 8) / double(1u << 24);
+  };
+  sph::Box dom;
+  for (int d = 0; d < D; ++d) dom.min[d] = 0.0, dom.max[d] = 1.0;
+  sph::Particles<D> P;
+  for (int i = 0; i < 700; ++i) {
+    std::array<double, D> pos;
+    for (int d = 0; d < D; ++d) pos[d] = next();
+    P.push(pos, 990.0 + 20.0 * next(), 0.1 + next(), static_cast<sph::Kind>(i % 4 == 0));
+    for (int d = 0; d < D; ++d) P.v[d].back() = next() - 0.5;
+  }
+  sph::CellGrid<D> grid(dom, D == 2 ? 0.1 : 0.125);
+  sph::detail::OrderingScratch scratch;
+  ASSERT_TRUE(sph::detail::sortByCell(P, grid, scratch));
+  const auto E = eos();
+  Packed<D> K;
+  K.pack(P, &E, 1);
+  const auto& active = grid.activeCells();
+  const BufferFields passes[] = {
+      {}, {true, true, true, false}, {true, true, false, false}, {false, false, true, false}};
+  NeighborBuffer<D> B;
+  for (std::size_t a = 0; a < active.size(); a += 3) {
+    const std::int64_t c0 = active[a];
+    const std::int64_t c1 = a + 1 < active.size() && active[a + 1] == c0 + 1 ? c0 + 1 : c0;
+    const auto origin = originOf(P, grid.cellStart(c0));
+    std::vector<std::uint32_t> want;
+    grid.forEachStencilRun(c0, c1, kReach<D>, [&](std::uint32_t b, std::uint32_t e) {
+      for (std::uint32_t j = b; j < e; ++j) want.push_back(j);
+    });
+    for (const BufferFields& f : passes) {
+      fillBuffer(B, grid, c0, c1, K, origin.data(), f);
+      ASSERT_EQ(B.n, (want.size() + kSimdPad - 1) / kSimdPad * kSimdPad);
+      for (std::size_t k = 0; k < want.size(); ++k) {
+        const std::uint32_t j = want[k];
+        for (int d = 0; d < D; ++d) {
+          ASSERT_EQ(B.x[d][k], Real(P.x[d][j] - origin[d])) << "cell " << c0 << ", entry " << k;
+          if (f.v) {
+            ASSERT_EQ(B.v[d][k], K.v[d][j]);
+          }
+        }
+        ASSERT_EQ(B.m[k], K.m[j]);
+        if (f.fluid) {
+          ASSERT_EQ(B.fluid[k], K.fluid[j]);
+        }
+        if (f.rho) {
+          ASSERT_EQ(B.rho[k], K.rho[j]);
+        }
+        if (f.thermo) {
+          ASSERT_EQ(B.prho2[k], K.prho2[j]);
+          ASSERT_EQ(B.c[k], K.c[j]);
+        }
+      }
+      for (std::size_t k = want.size(); k < B.n; ++k) {
+        ASSERT_EQ(B.m[k], Real(0));
+        for (int d = 0; d < D; ++d) ASSERT_EQ(B.x[d][k], kFar);
+      }
+    }
+  }
+}
+TEST(PairTerms, FillBufferCopiesTheStencil2D) { fillBufferCopiesTheStencil<2>(7); }
+TEST(PairTerms, FillBufferCopiesTheStencil3D) { fillBufferCopiesTheStencil<3>(8); }
 
 }  // namespace
