@@ -292,6 +292,12 @@ TEST(SolidMapping, MalformedGmshFilesAreErrors) {
                        "name in double quotes"),
             std::string::npos)
       << quote;
+  // Node blocks fewer than the file holds (and the section cut short): PETSc
+  // read on by its counts and allocated 4 GB (the fuzz target's OOM). The
+  // check reads by the same counts and finds no $EndNodes after them.
+  const std::string blocks = errorOf(corpus + "petsc_oom_node_blocks.msh");
+  EXPECT_NE(blocks.find("petsc_oom_node_blocks.msh:"), std::string::npos) << blocks;
+  EXPECT_NE(blocks.find(": error: expected $EndNodes"), std::string::npos) << blocks;
   auto withNames = [](const std::string& file, const std::vector<std::string>& names) {
     std::ifstream src(SPHFSI_SOURCE_DIR "/fuzz/corpus/mesh/square_v22.msh");
     std::vector<std::string> lines;

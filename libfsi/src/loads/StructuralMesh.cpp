@@ -198,6 +198,15 @@ StructuralMesh readMsh(std::istream& in, const std::string& path, int dim) {
     ++lineNo;
     return trim(line);
   };
+  // A section's end marker, right after the entries its counts announce
+  // (PETSc's reader reads by the counts: with a count that does not match,
+  // it read other sections' numbers as counts and sizes, and allocated
+  // gigabytes for one such file, the mesh fuzz target's).
+  auto endOf = [&](const char* marker) {
+    if (next() != marker)
+      fail(lineNo, std::string("expected ") + marker + ": the section holds other entries than " +
+                       "its counts say");
+  };
   // The whole numbers of a line (a count, tags, an element's nodes).
   auto integers = [&](const std::string& s) {
     std::istringstream ss(s);
@@ -279,6 +288,14 @@ StructuralMesh readMsh(std::istream& in, const std::string& path, int dim) {
         if (name.size() - 2 > 127)
           fail(lineNo, "a physical name is longer than Gmsh's 127 characters");
       }
+      endOf("$EndPhysicalNames");
+    } else if (!legacy && format && s == "$Entities") {
+      // Points, curves, surfaces and volumes: one line each.
+      const std::vector<std::int64_t> c = integers(next());
+      std::size_t lines = 0;
+      for (std::size_t k = 0; k < 4; ++k) lines += count(c, k, "entity count");
+      for (std::size_t j = 0; j < lines; ++j) next();
+      endOf("$EndEntities");
     } else if (s == "$MeshFormat") {
       std::istringstream f(next());
       double version = 0;
@@ -303,6 +320,7 @@ StructuralMesh readMsh(std::istream& in, const std::string& path, int dim) {
         if (!(c >> tag)) fail(lineNo, "a node line without its number");
         b.node(tag, coordinates(c), lineNo, fail);
       }
+      endOf("$EndNodes");
     } else if (legacy && s == "$Elements") {
       const std::size_t n = count(integers(next()), 0, "element count");
       for (std::size_t j = 0; j < n; ++j) {
@@ -320,6 +338,7 @@ StructuralMesh readMsh(std::istream& in, const std::string& path, int dim) {
         else
           element(ns);
       }
+      endOf("$EndElements");
     } else if (s == "$Nodes") {
       const std::size_t blocks = count(integers(next()), 0, "block count");
       for (std::size_t k = 0; k < blocks; ++k) {
@@ -332,6 +351,7 @@ StructuralMesh readMsh(std::istream& in, const std::string& path, int dim) {
           b.node(tags[j], coordinates(c), lineNo, fail);
         }
       }
+      endOf("$EndNodes");
     } else if (s == "$Elements") {
       const std::size_t blocks = count(integers(next()), 0, "block count");
       for (std::size_t k = 0; k < blocks; ++k) {
@@ -356,6 +376,7 @@ StructuralMesh readMsh(std::istream& in, const std::string& path, int dim) {
             element(ns);
         }
       }
+      endOf("$EndElements");
     }
   }
   if (check) {  // the nodes the elements name (a file that is no Gmsh file: PETSc says so)
