@@ -6,6 +6,7 @@
 // it must be the project's own elastic solver's under the same nodal loads
 // within 5 %.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -45,12 +46,15 @@ History read(const fs::path& p) {
 class LoadExport : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    out_ = fs::current_path() / "load_export_out";
+    // One directory per process: ctest -j runs this suite's tests as
+    // separate processes, each with this setup, at the same time.
+    out_ = fs::current_path() / ("load_export_out_" + std::to_string(::getpid()));
     fs::remove_all(out_);
     ASSERT_EQ(run(std::string(SPHFSI_EXE) + " run -t 2 -o " + out_.string() + " " + kSource +
                   "/tests/data/loaded_plate2d.toml > " + out_.string() + ".log 2>&1"),
               0);
   }
+  static void TearDownTestSuite() { fs::remove_all(out_); }  // the log stays
   static fs::path out_;
 };
 fs::path LoadExport::out_;
