@@ -193,7 +193,12 @@ TEST(Restart, KilledFloatingBodyRunEndsBitForBit) {
 }
 
 TEST(Restart, SigtermAndSigintWriteACheckpointAndStop) {
-  const fs::path c = makeCase("floating_box2d", "box_term", kBox);
+  // Simulated long enough that the signal comes while it steps: to 0.15 s
+  // the run took 0.10 s of wall time after issue 16, and the signal came
+  // after its end (the process exiting, the default action took it).
+  const fs::path c =
+      makeCase("floating_box2d", "box_term",
+               {{"spacing = 0.005", "spacing = 0.01"}, {"end_time = 4.0", "end_time = 1.0"}});
   const fs::path ref = outDir("term_ref");
   ASSERT_EQ(runSphfsi({"run", c.string(), "-o", ref.string()}, ref.string() + ".log"), 0);
   for (int sig : {SIGTERM, SIGINT}) {
@@ -208,7 +213,8 @@ TEST(Restart, SigtermAndSigintWriteACheckpointAndStop) {
     std::this_thread::sleep_for(std::chrono::milliseconds(150));
     kill(pid, sig);
     const int code = finish(pid);
-    if (code == 0) GTEST_SKIP() << "the run ended before the signal";
+    if (code == 0 || (code == 1000 + sig && slurp(log).find("\ndone ") != std::string::npos))
+      GTEST_SKIP() << "the run ended before the signal";
     EXPECT_EQ(code, 128 + sig) << slurp(log);
     EXPECT_NE(slurp(log).find(sig == SIGTERM ? "stopped by SIGTERM" : "stopped by SIGINT"),
               std::string::npos)
