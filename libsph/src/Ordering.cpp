@@ -95,7 +95,7 @@ bool sortByCell(Particles<D>& P, CellGrid<D>& grid, OrderingScratch& s) {
         if (at >= hi) break;
       }
     };
-    // Each field through a scratch array of type S (to: to S, from: back).
+    // Each field through a scratch array (to: into its type, from: back).
     auto permute = [&](auto* f, auto* tmp, auto to, auto from) {
       forShare([&](std::size_t a, std::size_t z) {
         for (std::size_t k = a; k < z; ++k) tmp[k] = to(f[order[k]]);
