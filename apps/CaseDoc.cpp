@@ -3,9 +3,9 @@
 //   build/apps/sphfsi-case-doc > docs/case-files.md
 #include <iostream>
 
-#include "CaseSchema.hpp"
+#include <fsi/CaseSchema.hpp>
 
 int main() {
-  std::cout << sphfsi::app::schema::markdown();
+  std::cout << fsi::schema::markdown();
   return 0;
 }

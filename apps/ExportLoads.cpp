@@ -9,7 +9,7 @@
 #include <fstream>
 #include <set>
 
-#include "CaseFile.hpp"
+#include <fsi/Case.hpp>
 
 namespace sphfsi::app {
 
@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-[[noreturn]] void fail(const std::string& msg) { throw CaseError("export-loads: error: " + msg); }
+[[noreturn]] void fail(const std::string& msg) { throw fsi::CaseError("export-loads: error: " + msg); }
 
 /// The [[load_mesh]] whose history is on `mesh`: by name, or by the mesh
 /// file the run recorded (loads/<name>_nodal.mesh).

@@ -9,9 +9,14 @@
 #include <string>
 #include <vector>
 
-#include "CaseFile.hpp"
+#include <fsi/Case.hpp>
 
 namespace sphfsi::app {
+
+using fsi::Case;
+using fsi::CaseError;
+using fsi::LoadMeshSpec;
+using fsi::RunSpec;
 
 struct RunOptions {
   std::filesystem::path output;        ///< output directory

@@ -25,23 +25,23 @@
 #include <sstream>
 #include <string>
 
-#include "CaseFile.hpp"
+#include <fsi/Case.hpp>
 #include "ExportLoads.hpp"
 #include "Run.hpp"
 
 namespace {
 
-sphfsi::app::Case validated(sphfsi::app::Case c, const std::string& path) {
+fsi::Case validated(fsi::Case c, const std::string& path) {
   try {
     sph::validate(c.fluid);
   } catch (const sph::Error& e) {
-    throw sphfsi::app::CaseError(path + ": error: " + e.what());
+    throw fsi::CaseError(path + ": error: " + e.what());
   }
   return c;
 }
 
-sphfsi::app::Case load(const std::string& path) {
-  return validated(sphfsi::app::loadFullCase(path), path);
+fsi::Case load(const std::string& path) {
+  return validated(fsi::loadFullCase(path), path);
 }
 
 /// Prints the message of the exception being handled (`where`: the case
@@ -50,7 +50,7 @@ int failed(const std::string& where) {
   std::fflush(stdout);
   try {
     throw;
-  } catch (const sphfsi::app::CaseError& e) {
+  } catch (const fsi::CaseError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return 2;
   } catch (const sphfsi::app::RunFailure& e) {
@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
     try {
       sphfsi::app::exportLoads(exportOpt);
       return 0;
-    } catch (const sphfsi::app::CaseError& e) {
+    } catch (const fsi::CaseError& e) {
       fmt::print(stderr, "{}\n", e.what());
       return 2;
     } catch (const std::exception& e) {
@@ -191,10 +191,10 @@ int main(int argc, char** argv) {
       const std::string path = restartCase.empty() ? bag.text("case/path") : restartCase;
       const std::string text = restartCase.empty() ? bag.text("case/text") : fileText(restartCase);
       if (!restartCase.empty() && !std::filesystem::exists(restartCase))
-        throw sphfsi::app::CaseError(restartCase + ": error: cannot open the case file");
-      const sphfsi::app::Case c = validated(sphfsi::app::parseFullCase(text, path), path);
+        throw fsi::CaseError(restartCase + ": error: cannot open the case file");
+      const fsi::Case c = validated(fsi::parseFullCase(text, path), path);
       if (c.fluid.dimension != bag.int1("case/dimension"))
-        throw sphfsi::app::CaseError(path + ": error: the case is " +
+        throw fsi::CaseError(path + ": error: the case is " +
                                      std::to_string(c.fluid.dimension) + "D, the checkpoint " +
                                      std::to_string(bag.int1("case/dimension")) + "D");
       runOpt.output = std::filesystem::absolute(ck).parent_path().parent_path();
@@ -209,7 +209,7 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    const sphfsi::app::Case c = load(casePath);
+    const fsi::Case c = load(casePath);
     const sph::CaseParams& params = c.fluid;
     if (*check) {
       fmt::print(

@@ -1,10 +1,10 @@
-// libFuzzer target: the case-file reader, sphfsi::app::parseFullCase, on
+// libFuzzer target: the case-file reader, fsi::parseFullCase, on
 // any text. A CaseError (or an sph::Error / fsi::Error from a library it
 // calls) is the reader's answer to bad input; anything else escaping, a
 // crash, a sanitizer report, a leak or a hang is a finding. The source is a
 // file in tests/data/, so that relative mesh paths (mesh = "plate2d.inp")
 // resolve to the test meshes there.
-#include <CaseFile.hpp>
+#include <fsi/Case.hpp>
 #include <cstddef>
 #include <cstdint>
 #include <fsi/Error.hpp>
@@ -26,8 +26,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    (void)sphfsi::app::parseFullCase(text, kSource);
-  } catch (const sphfsi::app::CaseError&) {
+    (void)fsi::parseFullCase(text, kSource);
+  } catch (const fsi::CaseError&) {
   } catch (const sph::Error&) {
   } catch (const fsi::Error&) {
   }

@@ -18,24 +18,29 @@ set(FSI_SOURCES
   src/external/SurfaceMesh.cpp
   src/external/ExternalStructure.cpp
   src/loads/StructuralMesh.cpp
-  src/loads/NodalLoads.cpp)
+  src/loads/NodalLoads.cpp
+  src/case/CaseFile.cpp
+  src/case/CaseSchema.cpp
+  src/case/CaseSchemaDoc.cpp
+  src/case/SolidSection.cpp
+  src/case/TomlReader.cpp)
 add_library(fsi STATIC ${FSI_SOURCES})
 add_library(fsi::fsi ALIAS fsi)
 target_include_directories(fsi PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(fsi PUBLIC sph::sph PRIVATE sphfsi_options PkgConfig::PETSc PkgConfig::HDF5 MPI::MPI_CXX Eigen3::Eigen
+target_link_libraries(fsi PUBLIC sph::sph PRIVATE sphfsi_options fmt::fmt tomlplusplus::tomlplusplus PkgConfig::PETSc PkgConfig::HDF5 MPI::MPI_CXX Eigen3::Eigen
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 # GCC 12 reports a false "may be used uninitialized" inside its AVX-512
 # intrinsics when it inlines Eigen's small fixed-size kernels (GCC bug
 # 105593); the element code itself is warning-clean.
-set(FSI_PRIVATE_DEPS PkgConfig::PETSc PkgConfig::HDF5 MPI::MPI_CXX Eigen3::Eigen
+set(FSI_PRIVATE_DEPS tomlplusplus::tomlplusplus PkgConfig::PETSc PkgConfig::HDF5 MPI::MPI_CXX Eigen3::Eigen
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 set_source_files_properties(src/solid/Element.cpp src/solid/ElasticSolid.cpp src/Coupler.cpp
   src/api/Participant.cpp
   PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
-# The installed coupler library (sphfsi::fsi): libfsi, the case reader
-# (added by apps/) and the API (fsi::Participant, the C API), exporting the
-# API only.
+# The installed coupler library (sphfsi::fsi): libfsi (the case reader
+# included) and the API (fsi::Participant, the C API), exporting the API
+# only.
 if(SPHFSI_SHARED)
   add_library(sphfsi_fsi SHARED ${FSI_SOURCES} src/api/Participant.cpp src/api/fsi_c.cpp)
   set_target_properties(sphfsi_fsi PROPERTIES EXPORT_NAME fsi VERSION ${PROJECT_VERSION}

@@ -18,9 +18,12 @@ add_executable(sph_unit_tests
   unit/test_simulation.cpp
   unit/test_pair_terms.cpp
   unit/test_pair_passes.cpp)
-target_link_libraries(sph_unit_tests PRIVATE sphfsi_options sph::sph sphfsi_case GTest::gtest_main)
-# The pair-term tests include libsph's internal headers.
-target_include_directories(sph_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/libsph/src)
+target_link_libraries(sph_unit_tests PRIVATE sphfsi_options sph::sph fsi::fsi
+  tomlplusplus::tomlplusplus GTest::gtest_main)
+# The pair-term tests include libsph's internal headers, the case-file
+# tests libfsi's reader (libfsi/src/case).
+target_include_directories(sph_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/libsph/src
+  ${PROJECT_SOURCE_DIR}/libfsi/src)
 target_compile_definitions(sph_unit_tests PRIVATE
   SPHFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(sph_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
@@ -29,7 +32,7 @@ gtest_discover_tests(sph_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 add_executable(fsi_unit_tests unit/test_rigid_body.cpp unit/test_coupler.cpp unit/test_structure.cpp
   unit/test_loads_h5.cpp unit/test_checkpoint.cpp unit/test_solid.cpp unit/test_solid_mapping.cpp unit/test_external.cpp
   unit/test_structural_mesh.cpp)
-target_link_libraries(fsi_unit_tests PRIVATE sphfsi_options fsi::fsi sphfsi_case PkgConfig::HDF5
+target_link_libraries(fsi_unit_tests PRIVATE sphfsi_options fsi::fsi PkgConfig::HDF5
   GTest::gtest_main)
 target_compile_definitions(fsi_unit_tests PRIVATE SPHFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fsi_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

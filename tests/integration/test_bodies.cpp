@@ -11,8 +11,8 @@
 
 namespace {
 
-sphfsi::app::Case shippedFullCase(const std::string& name) {
-  auto c = sphfsi::app::loadFullCase(sphtest::sourcePath("data/cases/" + name + ".toml"));
+fsi::Case shippedFullCase(const std::string& name) {
+  auto c = fsi::loadFullCase(sphtest::sourcePath("data/cases/" + name + ".toml"));
   sphtest::applySetup(c.fluid);
   sph::validate(c.fluid);
   return c;

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "CaseFile.hpp"
+#include <fsi/Case.hpp>
 
 namespace sphtest {
 
@@ -40,7 +40,7 @@ inline void applySetup(sph::CaseParams& p) {
 /// A case shipped in data/cases/, read and validated as the application
 /// does, with applySetup's numerics.
 inline sph::CaseParams shippedCase(const std::string& name) {
-  sph::CaseParams p = sphfsi::app::loadCase(sourcePath("data/cases/" + name + ".toml"));
+  sph::CaseParams p = fsi::loadCase(sourcePath("data/cases/" + name + ".toml"));
   applySetup(p);
   sph::validate(p);
   return p;

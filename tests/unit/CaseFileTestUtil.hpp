@@ -6,13 +6,13 @@
 #include <string>
 #include <string_view>
 
-#include "CaseFile.hpp"
+#include <fsi/Case.hpp>
 
 namespace casetest {
 
-using sphfsi::app::CaseError;
-using sphfsi::app::loadCase;
-using sphfsi::app::parseCase;
+using fsi::CaseError;
+using fsi::loadCase;
+using fsi::parseCase;
 
 inline constexpr std::string_view kMinimal2D = R"([case]
 name = "base"

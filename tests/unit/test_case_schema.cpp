@@ -10,12 +10,12 @@
 #include <sstream>
 #include <string>
 
-#include "CaseFile.hpp"
-#include "CaseSchema.hpp"
+#include <fsi/Case.hpp>
+#include <fsi/CaseSchema.hpp>
 
 namespace {
 
-namespace schema = sphfsi::app::schema;
+namespace schema = fsi::schema;
 
 TEST(CaseSchema, CaseFilesPageIsGeneratedFromIt) {
   const std::string path = std::string(SPHFSI_SOURCE_DIR) + "/docs/case-files.md";
@@ -99,7 +99,7 @@ displacement = [0.0, 0.0]
 )";
 
 TEST(CaseSchema, DefaultsAreTheLibrarys) {
-  const sphfsi::app::Case c = sphfsi::app::parseFullCase(kBare, "bare.toml");
+  const fsi::Case c = fsi::parseFullCase(kBare, "bare.toml");
   const sph::CaseParams& p = c.fluid;
   const sph::FluidParams f;
   const sph::NumericsParams n;
@@ -156,7 +156,7 @@ TEST(CaseSchema, DefaultsAreTheLibrarys) {
 }
 
 TEST(Params, ValidateChecksEveryRangeOfTheTable) {
-  sph::CaseParams p = sphfsi::app::parseFullCase(kBare, "bare.toml").fluid;
+  sph::CaseParams p = fsi::parseFullCase(kBare, "bare.toml").fluid;
   EXPECT_NO_THROW(sph::validate(p));
   // Every range of the table applies to this case (bar the two other ways
   // of fixing c0), so validate() checks each of them here.
@@ -200,8 +200,8 @@ TEST(Params, ValidateChecksEveryRangeOfTheTable) {
 
 std::string errorOf(const std::string& text) {
   try {
-    sphfsi::app::parseFullCase(text, "bare.toml");
-  } catch (const sphfsi::app::CaseError& e) {
+    fsi::parseFullCase(text, "bare.toml");
+  } catch (const fsi::CaseError& e) {
     return e.what();
   }
   return "";
@@ -211,7 +211,7 @@ TEST(CaseFile, WallPressureProbes) {
   const std::string ok = std::string(kBare) +
                          "[[probe]]\nname = \"pw\"\ntype = \"wall_pressure\"\n"
                          "position = [1.0, 0.15]\nradius = 0.02\n";
-  const sph::CaseParams p = sphfsi::app::parseFullCase(ok, "bare.toml").fluid;
+  const sph::CaseParams p = fsi::parseFullCase(ok, "bare.toml").fluid;
   EXPECT_EQ(p.probes.back().type, sph::ProbeSpec::Type::WallPressure);
   EXPECT_EQ(p.probes.back().radius, 0.02);
   // Off every face by more than dp = 0.02: the line of its position.

@@ -365,7 +365,7 @@ mass = 3.0
 dof = "x"
 velocity = 0.1
 )");
-  const auto c = sphfsi::app::parseFullCase(text, "t.toml");
+  const auto c = fsi::parseFullCase(text, "t.toml");
   EXPECT_EQ(c.petsc_options, "-structure_ts_type rk");
   ASSERT_EQ(c.bodies.size(), 2u);
   const auto& b = c.bodies[0];
@@ -389,8 +389,8 @@ velocity = 0.1
 TEST(CaseFile, BadBodies) {
   auto err = [](const std::string& body) {
     try {
-      sphfsi::app::parseFullCase(appended(kMinimal2D, body), "t.toml");
-    } catch (const sphfsi::app::CaseError& e) {
+      fsi::parseFullCase(appended(kMinimal2D, body), "t.toml");
+    } catch (const fsi::CaseError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
@@ -455,7 +455,7 @@ constexpr std::string_view kTank =
 // tank, a point probe inside a body or a block wall.
 TEST(CaseFile, GeometryThatCannotBeMeant) {
   const std::string ok = appended(kMinimal2D, kTank);
-  EXPECT_NO_THROW(sphfsi::app::parseCase(ok, kFile));
+  EXPECT_NO_THROW(fsi::parseCase(ok, kFile));
 
   const std::string outside =
       appended(replaced(replaced(kMinimal2D, "min = [0.0, 0.0]", "min = [2.0, 0.0]"),

@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "CaseFileTestUtil.hpp"
-#include "TomlReader.hpp"
+#include "case/TomlReader.hpp"
 
 namespace {
 
@@ -71,11 +71,11 @@ TEST(CaseFile, UnknownKeySuggestsTheNearestKnownOne) {
                   "did you mean 'numerics'?");
   const std::string far = replaced(kMinimal2D, "spacing = 0.02", "zz = 1\nspacing = 0.02");
   EXPECT_EQ(errorOf(far).find("did you mean"), std::string::npos) << errorOf(far);
-  EXPECT_EQ(sphfsi::app::nearestName("layrs", {"shape", "min", "max", "layers", "open_top"}),
+  EXPECT_EQ(fsi::nearestName("layrs", {"shape", "min", "max", "layers", "open_top"}),
             "layers");
-  EXPECT_EQ(sphfsi::app::nearestName("mx", {"min", "max"}), "max");
-  EXPECT_EQ(sphfsi::app::nearestName("ma", {"mb", "mc"}), "mb");  // a tie: the first
-  EXPECT_EQ(sphfsi::app::nearestName("title", {"case", "fluid", "numerics"}), "");
+  EXPECT_EQ(fsi::nearestName("mx", {"min", "max"}), "max");
+  EXPECT_EQ(fsi::nearestName("ma", {"mb", "mc"}), "mb");  // a tie: the first
+  EXPECT_EQ(fsi::nearestName("title", {"case", "fluid", "numerics"}), "");
 }
 
 TEST(CaseFile, UnknownKeyInArrayEntry) {
@@ -213,11 +213,11 @@ TEST(CaseFile, OutOfRange) {
 TEST(CaseFile, IntegerKeysWithoutAnUpperBound) {
   const std::string ok =
       appended(kMinimal2D, "\n[run]\ncheckpoint_steps = 10\ncheckpoints_kept = 3\n");
-  const sphfsi::app::Case c = sphfsi::app::parseFullCase(ok, kFile);
+  const fsi::Case c = fsi::parseFullCase(ok, kFile);
   EXPECT_EQ(c.run.checkpoint_steps, 10);
   EXPECT_EQ(c.run.checkpoints_kept, 3);
   const std::string big = appended(kMinimal2D, "\n[run]\ncheckpoint_steps = 9223372036854775807\n");
-  EXPECT_EQ(sphfsi::app::parseFullCase(big, kFile).run.checkpoint_steps, INT64_MAX);
+  EXPECT_EQ(fsi::parseFullCase(big, kFile).run.checkpoint_steps, INT64_MAX);
   const std::string kept = appended(kMinimal2D, "\n[run]\ncheckpoints_kept = 0\n");
   EXPECT_CONTAINS(errorOf(kept), at(kept, "checkpoints_kept") +
                                      "20: error: key 'run.checkpoints_kept': must be >= 1, got 0");

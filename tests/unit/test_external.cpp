@@ -11,7 +11,7 @@
 
 #include "../../libfsi/src/external/ExternalStructure.hpp"
 #include "../../libfsi/src/external/SurfaceMesh.hpp"
-#include "CaseFile.hpp"
+#include <fsi/Case.hpp>
 
 namespace {
 
@@ -203,8 +203,8 @@ TEST(ExternalStructure, SubcycledWindowMeansTheImpulse) {
 // O(dt^5) per step for the load held constant) and round-off.
 TEST(ExternalStructure, CoupledLikeTheRigidBodyItReplaces) {
   const std::string dir = std::string(SPHFSI_SOURCE_DIR) + "/examples/";
-  sphfsi::app::Case withBody = sphfsi::app::loadFullCase(dir + "spring_plate_body.toml");
-  sphfsi::app::Case fluidOnly = sphfsi::app::loadFullCase(dir + "spring_plate.toml");
+  fsi::Case withBody = fsi::loadFullCase(dir + "spring_plate_body.toml");
+  fsi::Case fluidOnly = fsi::loadFullCase(dir + "spring_plate.toml");
   fsi::Coupler<2> a(withBody.fluid, withBody.bodies);
   std::vector<std::unique_ptr<fsi::Structure>> others;
   others.push_back(std::make_unique<fsi::ExternalStructure>(

@@ -23,7 +23,7 @@ struct TipSeries {
 /// Runs a case's coupled problem to end_time, sampling probe 0 of solid 0
 /// every `interval`.
 template <int D>
-TipSeries runSolidProbe(const sphfsi::app::Case& c, double interval) {
+TipSeries runSolidProbe(const fsi::Case& c, double interval) {
   fsi::Coupler<D> coupler(c.fluid, c.bodies, c.solids);
   TipSeries s;
   auto sample = [&] {
@@ -56,8 +56,8 @@ void reference(const std::string& file, std::vector<double>& t, std::vector<doub
 }
 
 TEST(ElasticGate2D, FreeEndFollowsTheExperiment) {
-  sphfsi::app::Case c =
-      sphfsi::app::loadFullCase(sphtest::sourcePath("data/cases/elastic_gate2d.toml"));
+  fsi::Case c =
+      fsi::loadFullCase(sphtest::sourcePath("data/cases/elastic_gate2d.toml"));
   sphtest::applySetup(c.fluid);
   c.fluid.numerics.spacing = 0.0025;
   const TipSeries s = runSolidProbe<2>(c, 0.001);
@@ -103,8 +103,8 @@ TEST(ElasticGate2D, FreeEndFollowsTheExperiment) {
 }
 
 TEST(PlateUnderColumn2D, MidSpanDeflectionIsTheAnalyticalOne) {
-  const sphfsi::app::Case c =
-      sphfsi::app::loadFullCase(sphtest::sourcePath("data/cases/plate_under_column2d.toml"));
+  const fsi::Case c =
+      fsi::loadFullCase(sphtest::sourcePath("data/cases/plate_under_column2d.toml"));
   const TipSeries s = runSolidProbe<2>(c, 0.0005);
   double sum = 0.0;
   int n = 0;

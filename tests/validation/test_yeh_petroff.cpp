@@ -75,7 +75,7 @@ Metrics metrics(const Series& s) {
 /// The fluid's diagnostics at the end go to `diag` if given.
 Series runCoarse(double end, const std::function<void(sph::CaseParams&)>& adjust = {},
                  sph::Diagnostics* diag = nullptr) {
-  auto c = sphfsi::app::loadFullCase(sphtest::sourcePath("data/cases/yeh_petroff3d.toml"));
+  auto c = fsi::loadFullCase(sphtest::sourcePath("data/cases/yeh_petroff3d.toml"));
   c.fluid.numerics.spacing = 0.02;  // CI resolution
   sphtest::applySetup(c.fluid);
   if (adjust) adjust(c.fluid);

@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <fsi/Case.hpp>
 #include <fsi/Coupler.hpp>
 #include <fsi/Participant.hpp>
 #include <fsi/StateBag.hpp>
@@ -11,7 +12,7 @@
 
 #include "../Relaxation.hpp"
 #include "../external/ExternalStructure.hpp"
-#include "CaseFile.hpp"
+#include <fsi/Case.hpp>
 
 namespace fsi {
 
@@ -37,8 +38,6 @@ auto translated(const char* call, F&& f) {
     return f();
   } catch (const Error&) {
     throw;
-  } catch (const sphfsi::app::CaseError& e) {
-    throw Error(e.what(), Error::Kind::Input);
   } catch (const sph::Error& e) {
     throw Error(std::string(call) + ": " + e.what());
   } catch (const std::bad_alloc&) {
@@ -52,7 +51,7 @@ Error inputError(const std::string& what) { return Error(what, Error::Kind::Inpu
 
 // Hidden: its members are not part of the library's exported API.
 struct __attribute__((visibility("hidden"))) Participant::Impl {
-  sphfsi::app::Case cs;
+  fsi::Case cs;
   InterfaceOptions opt;
   Stage stage = Stage::Created;
   int dim = 2;
@@ -238,7 +237,7 @@ struct __attribute__((visibility("hidden"))) Participant::Impl {
 Participant::Participant(const std::string& caseFile, const InterfaceOptions& options)
     : impl_(std::make_unique<Impl>()) {
   impl_->cs = translated("Participant", [&] {
-    sphfsi::app::Case c = sphfsi::app::loadFullCase(caseFile);
+    fsi::Case c = fsi::loadFullCase(caseFile);
     try {
       sph::validate(c.fluid);
     } catch (const sph::Error& e) {

@@ -14,9 +14,9 @@
 #include <string_view>
 #include <vector>
 
-#include "CaseSchema.hpp"
+#include <fsi/CaseSchema.hpp>
 
-namespace sphfsi::app {
+namespace fsi {
 
 /// The known name a misspelt `key` most likely meant (within a third of its
 /// length in edits, letter case ignored), or "" when none is that near.
@@ -111,4 +111,4 @@ class TomlReader {
   int dim_ = 2;
 };
 
-}  // namespace sphfsi::app
+}  // namespace fsi

@@ -1,5 +1,12 @@
 #pragma once
+/// \file Case.hpp
+/// A whole case as parameter structs (the fluid, rigid bodies, elastic
+/// solids, load meshes, PETSc options, the run's settings) and the case-file
+/// reader that fills them (TOML; the keys, ranges and defaults are the
+/// case schema's, CaseSchema.hpp). The command, the coupler API and the
+/// tests read cases through these functions.
 #include <cstdint>
+#include <fsi/Error.hpp>
 #include <fsi/Coupler.hpp>
 #include <fsi/StructuralMesh.hpp>
 #include <sph/Params.hpp>
@@ -7,11 +14,12 @@
 #include <string>
 #include <string_view>
 #include <vector>
-namespace sphfsi::app {
+namespace fsi {
 /// A user error in a case file; what() is the full message, ready to print.
-class CaseError : public std::runtime_error {
+/// An fsi::Error of kind Input: a caller that handles fsi::Error handles it.
+class CaseError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit CaseError(const std::string& what) : Error(what, Kind::Input) {}
 };
 /// A [[load_mesh]]: a structural mesh receiving a body's loads.
 struct LoadMeshSpec {
@@ -45,4 +53,4 @@ Case parseFullCase(std::string_view text, const std::string& source);
 /// The fluid part only (cases without bodies).
 sph::CaseParams loadCase(const std::string& path);
 sph::CaseParams parseCase(std::string_view text, const std::string& source);
-}  // namespace sphfsi::app
+}  // namespace fsi

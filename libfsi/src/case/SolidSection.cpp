@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <fsi/Error.hpp>
 
-#include "CaseFile.hpp"
+#include <fsi/Case.hpp>
 
-namespace sphfsi::app {
+namespace fsi {
 
 namespace {
 
@@ -180,4 +180,4 @@ std::vector<fsi::SolidSpec> readSolids(const Table& top, const std::string& file
   return out;
 }
 
-}  // namespace sphfsi::app
+}  // namespace fsi

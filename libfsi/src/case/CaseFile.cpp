@@ -3,7 +3,7 @@
 /// defaults and options come from the case schema (CaseSchema.cpp); each
 /// section's reader here adds what a table cannot say (keys that depend on
 /// each other, names, geometry that cannot be meant).
-#include "CaseFile.hpp"
+#include <fsi/Case.hpp>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -30,7 +30,7 @@
 #error "CaseFile.cpp needs toml++ with exceptions enabled"
 #endif
 
-namespace sphfsi::app {
+namespace fsi {
 namespace {
 
 class Reader : TomlReader {
@@ -569,4 +569,4 @@ sph::CaseParams parseCase(std::string_view text, const std::string& source) {
   return parseFullCase(text, source).fluid;
 }
 
-}  // namespace sphfsi::app
+}  // namespace fsi

@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-namespace sphfsi::app::schema {
+namespace fsi::schema {
 
 enum class Type {
   String,
@@ -72,4 +72,4 @@ std::string_view intro();
 /// docs/case-files.md (CaseSchemaDoc.cpp).
 std::string markdown();
 
-}  // namespace sphfsi::app::schema
+}  // namespace fsi::schema

@@ -5,9 +5,9 @@
 #include <climits>
 #include <limits>
 
-#include "CaseSchema.hpp"
+#include <fsi/CaseSchema.hpp>
 
-namespace sphfsi::app::schema {
+namespace fsi::schema {
 
 namespace {
 
@@ -71,4 +71,4 @@ std::string markdown() {
   return out;
 }
 
-}  // namespace sphfsi::app::schema
+}  // namespace fsi::schema

@@ -10,9 +10,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include "CaseFile.hpp"
+#include <fsi/Case.hpp>
 
-namespace sphfsi::app {
+namespace fsi {
 
 /// "FILE:LINE:COL", or "FILE" where toml++ has no position.
 std::string location(const std::string& file, const toml::source_position& pos) {
@@ -394,4 +394,4 @@ sph::Box TomlReader::box(const Table& t) const {
   return b;
 }
 
-}  // namespace sphfsi::app
+}  // namespace fsi

@@ -9,11 +9,11 @@
 
 #include "TomlReader.hpp"
 
-namespace sphfsi::app {
+namespace fsi {
 
 /// `names`: the names already taken (the bodies'); the solids' are added.
 std::vector<fsi::SolidSpec> readSolids(const Table& top, const std::string& file, int dim,
                                        const sph::CaseParams& fluid,
                                        std::vector<std::string>& names);
 
-}  // namespace sphfsi::app
+}  // namespace fsi

@@ -1,7 +1,7 @@
 /// \file CaseSchema.cpp
 /// The case file's sections and keys. Edit here, then regenerate the page:
 ///   build/apps/sphfsi-case-doc > docs/case-files.md
-#include "CaseSchema.hpp"
+#include <fsi/CaseSchema.hpp>
 
 #include <fmt/format.h>
 
@@ -9,7 +9,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace sphfsi::app::schema {
+namespace fsi::schema {
 
 namespace {
 
@@ -826,4 +826,4 @@ const Key* key(const Section& s, std::string_view name) {
   return nullptr;
 }
 
-}  // namespace sphfsi::app::schema
+}  // namespace fsi::schema
