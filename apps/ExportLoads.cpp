@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <fsi/Case.hpp>
 #include <fsi/Error.hpp>
 #include <fsi/LoadsH5.hpp>
 #include <fsi/NodalLoads.hpp>
@@ -9,15 +10,15 @@
 #include <fstream>
 #include <set>
 
-#include <fsi/Case.hpp>
-
 namespace sphfsi::app {
 
 namespace fs = std::filesystem;
 
 namespace {
 
-[[noreturn]] void fail(const std::string& msg) { throw fsi::CaseError("export-loads: error: " + msg); }
+[[noreturn]] void fail(const std::string& msg) {
+  throw fsi::CaseError("export-loads: error: " + msg);
+}
 
 /// The [[load_mesh]] whose history is on `mesh`: by name, or by the mesh
 /// file the run recorded (loads/<name>_nodal.mesh).

@@ -3,13 +3,12 @@
 /// The `run` and `bench` commands of sphfsi.
 #include <cstdint>
 #include <filesystem>
+#include <fsi/Case.hpp>
 #include <fsi/StateBag.hpp>
 #include <sph/Params.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <fsi/Case.hpp>
 
 namespace sphfsi::app {
 

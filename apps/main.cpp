@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <fsi/Case.hpp>
 #include <fsi/Error.hpp>
 #include <fsi/StateBag.hpp>
 #include <fstream>
@@ -25,7 +26,6 @@
 #include <sstream>
 #include <string>
 
-#include <fsi/Case.hpp>
 #include "ExportLoads.hpp"
 #include "Run.hpp"
 
@@ -40,9 +40,7 @@ fsi::Case validated(fsi::Case c, const std::string& path) {
   return c;
 }
 
-fsi::Case load(const std::string& path) {
-  return validated(fsi::loadFullCase(path), path);
-}
+fsi::Case load(const std::string& path) { return validated(fsi::loadFullCase(path), path); }
 
 /// Prints the message of the exception being handled (`where`: the case
 /// file or checkpoint it concerns) and returns the exit code.
@@ -194,9 +192,9 @@ int main(int argc, char** argv) {
         throw fsi::CaseError(restartCase + ": error: cannot open the case file");
       const fsi::Case c = validated(fsi::parseFullCase(text, path), path);
       if (c.fluid.dimension != bag.int1("case/dimension"))
-        throw fsi::CaseError(path + ": error: the case is " +
-                                     std::to_string(c.fluid.dimension) + "D, the checkpoint " +
-                                     std::to_string(bag.int1("case/dimension")) + "D");
+        throw fsi::CaseError(path + ": error: the case is " + std::to_string(c.fluid.dimension) +
+                             "D, the checkpoint " + std::to_string(bag.int1("case/dimension")) +
+                             "D");
       runOpt.output = std::filesystem::absolute(ck).parent_path().parent_path();
       runOpt.case_path = path;
       runOpt.case_text = text;

@@ -4,9 +4,9 @@
 // crash, a sanitizer report, a leak or a hang is a finding. The source is a
 // file in tests/data/, so that relative mesh paths (mesh = "plate2d.inp")
 // resolve to the test meshes there.
-#include <fsi/Case.hpp>
 #include <cstddef>
 #include <cstdint>
+#include <fsi/Case.hpp>
 #include <fsi/Error.hpp>
 #include <sph/Error.hpp>
 #include <string>

@@ -34,8 +34,7 @@ struct LightRun {
 };
 
 LightRun runLight(fsi::SolidSpec::Coupling scheme) {
-  fsi::Case c =
-      fsi::loadFullCase(sphtest::sourcePath("data/cases/elastic_gate2d.toml"));
+  fsi::Case c = fsi::loadFullCase(sphtest::sourcePath("data/cases/elastic_gate2d.toml"));
   c.fluid.numerics.spacing = 0.0025;
   c.fluid.numerics.end_time = 0.04;
   c.solids.at(0).solid.material.density = 10.0;
@@ -88,8 +87,7 @@ TEST(ImplicitCoupling, StabilisesALightGate) {
 // stepping with the fluid (advance_every = 1) to the lag's effect.
 TEST(FluidSubcycling, TheSolidAdvancesOncePerWindow) {
   auto run = [](int every, double& ux, double& ahead, double& maxAhead) {
-    fsi::Case c =
-        fsi::loadFullCase(sphtest::sourcePath("data/cases/elastic_gate2d.toml"));
+    fsi::Case c = fsi::loadFullCase(sphtest::sourcePath("data/cases/elastic_gate2d.toml"));
     c.fluid.numerics.spacing = 0.0025;
     c.solids.at(0).advance_every = every;
     fsi::Coupler<2> coupler(c.fluid, c.bodies, c.solids);

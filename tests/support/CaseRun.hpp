@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fsi/Case.hpp>
 #include <fstream>
 #include <sph/Probes.hpp>
 #include <sph/Simulation.hpp>
@@ -11,8 +12,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <fsi/Case.hpp>
 
 namespace sphtest {
 

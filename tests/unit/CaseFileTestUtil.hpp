@@ -3,10 +3,9 @@
 // the message and position of the error a text raises.
 #include <gtest/gtest.h>
 
+#include <fsi/Case.hpp>
 #include <string>
 #include <string_view>
-
-#include <fsi/Case.hpp>
 
 namespace casetest {
 

@@ -4,14 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fsi/Case.hpp>
+#include <fsi/CaseSchema.hpp>
 #include <fstream>
 #include <sph/Error.hpp>
 #include <sph/Params.hpp>
 #include <sstream>
 #include <string>
-
-#include <fsi/Case.hpp>
-#include <fsi/CaseSchema.hpp>
 
 namespace {
 

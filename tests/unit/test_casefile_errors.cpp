@@ -71,8 +71,7 @@ TEST(CaseFile, UnknownKeySuggestsTheNearestKnownOne) {
                   "did you mean 'numerics'?");
   const std::string far = replaced(kMinimal2D, "spacing = 0.02", "zz = 1\nspacing = 0.02");
   EXPECT_EQ(errorOf(far).find("did you mean"), std::string::npos) << errorOf(far);
-  EXPECT_EQ(fsi::nearestName("layrs", {"shape", "min", "max", "layers", "open_top"}),
-            "layers");
+  EXPECT_EQ(fsi::nearestName("layrs", {"shape", "min", "max", "layers", "open_top"}), "layers");
   EXPECT_EQ(fsi::nearestName("mx", {"min", "max"}), "max");
   EXPECT_EQ(fsi::nearestName("ma", {"mb", "mc"}), "mb");  // a tie: the first
   EXPECT_EQ(fsi::nearestName("title", {"case", "fluid", "numerics"}), "");

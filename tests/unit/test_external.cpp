@@ -5,13 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fsi/Case.hpp>
 #include <fsi/Coupler.hpp>
 #include <fsi/Error.hpp>
 #include <random>
 
 #include "../../libfsi/src/external/ExternalStructure.hpp"
 #include "../../libfsi/src/external/SurfaceMesh.hpp"
-#include <fsi/Case.hpp>
 
 namespace {
 

@@ -56,8 +56,7 @@ void reference(const std::string& file, std::vector<double>& t, std::vector<doub
 }
 
 TEST(ElasticGate2D, FreeEndFollowsTheExperiment) {
-  fsi::Case c =
-      fsi::loadFullCase(sphtest::sourcePath("data/cases/elastic_gate2d.toml"));
+  fsi::Case c = fsi::loadFullCase(sphtest::sourcePath("data/cases/elastic_gate2d.toml"));
   sphtest::applySetup(c.fluid);
   c.fluid.numerics.spacing = 0.0025;
   const TipSeries s = runSolidProbe<2>(c, 0.001);

@@ -6,8 +6,8 @@
 /// case schema's, CaseSchema.hpp). The command, the coupler API and the
 /// tests read cases through these functions.
 #include <cstdint>
-#include <fsi/Error.hpp>
 #include <fsi/Coupler.hpp>
+#include <fsi/Error.hpp>
 #include <fsi/StructuralMesh.hpp>
 #include <sph/Params.hpp>
 #include <stdexcept>

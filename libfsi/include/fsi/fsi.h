@@ -31,12 +31,12 @@ typedef struct fsi_participant fsi_participant;
 
 enum fsi_status {
   FSI_OK = 0,
-  FSI_ERROR_INPUT = 1,     /* a bad case file, mesh or parameter */
-  FSI_ERROR_ORDER = 2,     /* a call out of order (see the message for the call to make first) */
-  FSI_ERROR_SIZE = 3,      /* a buffer of the wrong size */
-  FSI_ERROR_VALUE = 4,     /* a NaN or infinite input value */
-  FSI_ERROR_RUN = 5,       /* the simulation failed (unstable, PETSc, I/O) */
-  FSI_ERROR_ARGUMENT = 6   /* a null handle or pointer */
+  FSI_ERROR_INPUT = 1,   /* a bad case file, mesh or parameter */
+  FSI_ERROR_ORDER = 2,   /* a call out of order (see the message for the call to make first) */
+  FSI_ERROR_SIZE = 3,    /* a buffer of the wrong size */
+  FSI_ERROR_VALUE = 4,   /* a NaN or infinite input value */
+  FSI_ERROR_RUN = 5,     /* the simulation failed (unstable, PETSc, I/O) */
+  FSI_ERROR_ARGUMENT = 6 /* a null handle or pointer */
 };
 
 enum fsi_coupling { FSI_EXPLICIT = 0, FSI_AITKEN = 1, FSI_IQN_ILS = 2 };

@@ -12,7 +12,6 @@
 
 #include "../Relaxation.hpp"
 #include "../external/ExternalStructure.hpp"
-#include <fsi/Case.hpp>
 
 namespace fsi {
 

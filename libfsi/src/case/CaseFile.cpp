@@ -3,8 +3,6 @@
 /// defaults and options come from the case schema (CaseSchema.cpp); each
 /// section's reader here adds what a table cannot say (keys that depend on
 /// each other, names, geometry that cannot be meant).
-#include <fsi/Case.hpp>
-
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
@@ -14,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fsi/Case.hpp>
 #include <fsi/Error.hpp>
 #include <fstream>
 #include <map>

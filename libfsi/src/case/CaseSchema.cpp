@@ -1,11 +1,10 @@
 /// \file CaseSchema.cpp
 /// The case file's sections and keys. Edit here, then regenerate the page:
 ///   build/apps/sphfsi-case-doc > docs/case-files.md
-#include <fsi/CaseSchema.hpp>
-
 #include <fmt/format.h>
 
 #include <climits>
+#include <fsi/CaseSchema.hpp>
 #include <limits>
 #include <stdexcept>
 

@@ -3,9 +3,8 @@
 #include <fmt/format.h>
 
 #include <climits>
-#include <limits>
-
 #include <fsi/CaseSchema.hpp>
+#include <limits>
 
 namespace fsi::schema {
 

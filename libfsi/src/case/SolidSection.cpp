@@ -4,9 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fsi/Error.hpp>
-
 #include <fsi/Case.hpp>
+#include <fsi/Error.hpp>
 
 namespace fsi {
 

@@ -7,10 +7,9 @@
 #include <cctype>
 #include <climits>
 #include <cmath>
+#include <fsi/Case.hpp>
 #include <limits>
 #include <stdexcept>
-
-#include <fsi/Case.hpp>
 
 namespace fsi {
 

@@ -8,13 +8,12 @@
 
 #include <array>
 #include <cstdint>
+#include <fsi/CaseSchema.hpp>
 #include <optional>
 #include <sph/Params.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <fsi/CaseSchema.hpp>
 
 namespace fsi {
 
