@@ -1,4 +1,4 @@
-add_executable(sphfsi main.cpp Run.cpp ExportLoads.cpp)
+add_executable(sphfsi main.cpp Run.cpp Bench.cpp ExportLoads.cpp)
 target_link_libraries(sphfsi PRIVATE sphfsi_options sph::sph fsi::fsi CLI11::CLI11 fmt::fmt)
 target_compile_definitions(sphfsi PRIVATE SPHFSI_VERSION="${PROJECT_VERSION}")
 

@@ -51,7 +51,7 @@ int failed(const std::string& where) {
   } catch (const fsi::CaseError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return 2;
-  } catch (const sphfsi::app::RunFailure& e) {
+  } catch (const fsi::RunFailure& e) {
     fmt::print(stderr, "{}: {}: {}\n", where, e.code() >= 128 ? "stopped" : "error", e.what());
     return e.code();
   } catch (const fsi::Error& e) {
@@ -59,7 +59,7 @@ int failed(const std::string& where) {
     return e.kind() == fsi::Error::Kind::Input ? 2 : 3;
   } catch (const sph::io::WriteError& e) {
     fmt::print(stderr, "{}: error: {}\n", where, e.what());
-    return sphfsi::app::kWriteExit;
+    return fsi::kWriteExit;
   } catch (const sph::Error& e) {
     fmt::print(stderr, "{}: error: {}\n", where, e.what());
     return 3;
@@ -91,15 +91,15 @@ int main(int argc, char** argv) {
   run->add_option("-o,--output", outDir, "output directory (default: output/<case name>)");
   run->add_option("-t,--threads", runOpt.threads, "OpenMP threads (default: all)")
       ->check(CLI::Range(1, 1024));
-  run->add_option("--progress", runOpt.progress_seconds, "seconds between progress lines")
+  run->add_option("--progress", runOpt.run.progress_seconds, "seconds between progress lines")
       ->check(CLI::PositiveNumber);
-  run->add_option("--petsc", runOpt.petsc_options,
+  run->add_option("--petsc", runOpt.run.petsc_options,
                   "PETSc options for the structure solvers, e.g. \"-structure_ts_type rk\"");
-  run->add_option("--checkpoint-every", runOpt.checkpoint_steps,
+  run->add_option("--checkpoint-every", runOpt.run.checkpoint_steps,
                   "write a checkpoint every STEPS steps (0: not by steps; default: the case's "
                   "run.checkpoint_steps)")
       ->check(CLI::NonNegativeNumber);
-  run->add_option("--checkpoint-wall", runOpt.checkpoint_seconds,
+  run->add_option("--checkpoint-wall", runOpt.run.checkpoint_seconds,
                   "write a checkpoint every SECONDS of wall time (0: not by time; default: the "
                   "case's run.checkpoint_seconds)")
       ->check(CLI::NonNegativeNumber);
@@ -116,14 +116,14 @@ int main(int argc, char** argv) {
                       "holds); its particles and structures must be the checkpoint's");
   restart->add_option("-t,--threads", runOpt.threads, "OpenMP threads (default: all)")
       ->check(CLI::Range(1, 1024));
-  restart->add_option("--progress", runOpt.progress_seconds, "seconds between progress lines")
+  restart->add_option("--progress", runOpt.run.progress_seconds, "seconds between progress lines")
       ->check(CLI::PositiveNumber);
   restart
-      ->add_option("--checkpoint-every", runOpt.checkpoint_steps,
+      ->add_option("--checkpoint-every", runOpt.run.checkpoint_steps,
                    "write a checkpoint every STEPS steps")
       ->check(CLI::NonNegativeNumber);
   restart
-      ->add_option("--checkpoint-wall", runOpt.checkpoint_seconds,
+      ->add_option("--checkpoint-wall", runOpt.run.checkpoint_seconds,
                    "write a checkpoint every SECONDS of wall time")
       ->check(CLI::NonNegativeNumber);
 
@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
   if (*restart) {
     std::string where = checkpointPath;
     try {
-      const std::filesystem::path ck = sphfsi::app::findCheckpoint(checkpointPath);
+      const std::filesystem::path ck = fsi::findCheckpoint(checkpointPath);
       where = ck.string();
       const fsi::StateBag bag = fsi::readStateBag(where);
       const std::string path = restartCase.empty() ? bag.text("case/path") : restartCase;
@@ -195,10 +195,10 @@ int main(int argc, char** argv) {
         throw fsi::CaseError(path + ": error: the case is " + std::to_string(c.fluid.dimension) +
                              "D, the checkpoint " + std::to_string(bag.int1("case/dimension")) +
                              "D");
-      runOpt.output = std::filesystem::absolute(ck).parent_path().parent_path();
-      runOpt.case_path = path;
-      runOpt.case_text = text;
-      runOpt.petsc_options = bag.text("case/petsc");
+      runOpt.run.output = std::filesystem::absolute(ck).parent_path().parent_path();
+      runOpt.run.case_path = path;
+      runOpt.run.case_text = text;
+      runOpt.run.petsc_options = bag.text("case/petsc");
       runOpt.resume = &bag;
       sphfsi::app::runCase(c, runOpt);
       return 0;
@@ -218,10 +218,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*run) {
-      runOpt.output = outDir.empty() ? std::filesystem::path("output") / params.name
-                                     : std::filesystem::path(outDir);
-      runOpt.case_path = std::filesystem::absolute(casePath).lexically_normal().string();
-      runOpt.case_text = fileText(casePath);
+      runOpt.run.output = outDir.empty() ? std::filesystem::path("output") / params.name
+                                         : std::filesystem::path(outDir);
+      runOpt.run.case_path = std::filesystem::absolute(casePath).lexically_normal().string();
+      runOpt.run.case_text = fileText(casePath);
       sphfsi::app::runCase(c, runOpt);
       return 0;
     }

@@ -15,6 +15,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/libsph/include/sph
 install(FILES
   ${PROJECT_SOURCE_DIR}/libfsi/include/fsi/Participant.hpp
   ${PROJECT_SOURCE_DIR}/libfsi/include/fsi/Error.hpp
+  ${PROJECT_SOURCE_DIR}/libfsi/include/fsi/Coupling.hpp
   ${PROJECT_SOURCE_DIR}/libfsi/include/fsi/fsi.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fsi)
 install(FILES ${PROJECT_SOURCE_DIR}/fortran/sphfsi.f90

@@ -23,16 +23,22 @@ set(FSI_SOURCES
   src/case/CaseSchema.cpp
   src/case/CaseSchemaDoc.cpp
   src/case/SolidSection.cpp
-  src/case/TomlReader.cpp)
+  src/case/TomlReader.cpp
+  src/run/RunOutputs.cpp
+  src/run/Driver.cpp
+  src/run/RunChecks.cpp
+  src/run/RunReport.cpp)
 add_library(fsi STATIC ${FSI_SOURCES})
 add_library(fsi::fsi ALIAS fsi)
 target_include_directories(fsi PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(fsi PUBLIC sph::sph PRIVATE sphfsi_options fmt::fmt tomlplusplus::tomlplusplus PkgConfig::PETSc PkgConfig::HDF5 MPI::MPI_CXX Eigen3::Eigen
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+set_source_files_properties(src/run/Driver.cpp PROPERTIES
+  COMPILE_DEFINITIONS SPHFSI_VERSION="${PROJECT_VERSION}")
 # GCC 12 reports a false "may be used uninitialized" inside its AVX-512
 # intrinsics when it inlines Eigen's small fixed-size kernels (GCC bug
 # 105593); the element code itself is warning-clean.
-set(FSI_PRIVATE_DEPS tomlplusplus::tomlplusplus PkgConfig::PETSc PkgConfig::HDF5 MPI::MPI_CXX Eigen3::Eigen
+set(FSI_PRIVATE_DEPS OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus PkgConfig::PETSc PkgConfig::HDF5 MPI::MPI_CXX Eigen3::Eigen
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 set_source_files_properties(src/solid/Element.cpp src/solid/ElasticSolid.cpp src/Coupler.cpp
   src/api/Participant.cpp

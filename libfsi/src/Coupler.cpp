@@ -58,7 +58,7 @@ Coupler<D>::Coupler(const sph::CaseParams& fluid, std::vector<BodySpec> bodies,
     w.every = solids[k].advance_every;
     if (w.every < 1)
       throw Error("solid '" + solids[k].solid.name + "': advance_every must be >= 1");
-    if (w.every > 1 && scheme_ != SolidSpec::Coupling::Explicit)
+    if (w.every > 1 && scheme_ != Coupling::Explicit)
       throw Error("solid '" + solids[k].solid.name +
                   "': advance_every > 1 needs explicit coupling (implicit sub-iterations repeat "
                   "every fluid step)");
@@ -88,7 +88,7 @@ const ElasticStructure& Coupler<D>::solid(std::size_t k) const {
 // t^{n+1} comes from its structure, the fluid's from the fluid's step.
 template <int D>
 void Coupler<D>::step() {
-  if (scheme_ == SolidSpec::Coupling::Explicit)
+  if (scheme_ == Coupling::Explicit)
     explicitStep();
   else
     implicitStep();
@@ -233,8 +233,8 @@ void Coupler<D>::implicitStep() {
     }
     if (iterations_ >= maxIterations_) break;
     // 5. Relaxation: the next interface motion.
-    detail::relax(scheme_ == SolidSpec::Coupling::IqnIls, scheme_ == SolidSpec::Coupling::Aitken,
-                  iterations_, omega_, *relax_, x, xt, r);
+    detail::relax(scheme_ == Coupling::IqnIls, scheme_ == Coupling::Aitken, iterations_, omega_,
+                  *relax_, x, xt, r);
   }
   relax_->endStep();
 }

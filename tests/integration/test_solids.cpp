@@ -33,7 +33,7 @@ struct LightRun {
   bool allConverged = true;
 };
 
-LightRun runLight(fsi::SolidSpec::Coupling scheme) {
+LightRun runLight(fsi::Coupling scheme) {
   fsi::Case c = fsi::loadFullCase(sphtest::sourcePath("data/cases/elastic_gate2d.toml"));
   c.fluid.numerics.spacing = 0.0025;
   c.fluid.numerics.end_time = 0.04;
@@ -58,9 +58,9 @@ LightRun runLight(fsi::SolidSpec::Coupling scheme) {
 }
 
 TEST(ImplicitCoupling, StabilisesALightGate) {
-  const LightRun ex = runLight(fsi::SolidSpec::Coupling::Explicit);
-  const LightRun ai = runLight(fsi::SolidSpec::Coupling::Aitken);
-  const LightRun qn = runLight(fsi::SolidSpec::Coupling::IqnIls);
+  const LightRun ex = runLight(fsi::Coupling::Explicit);
+  const LightRun ai = runLight(fsi::Coupling::Aitken);
+  const LightRun qn = runLight(fsi::Coupling::IqnIls);
   std::printf(
       "  rho_s = 10: explicit max |vx| %.2f m/s; Aitken %.3f m/s, %.2f iterations/step "
       "(max %d); IQN-ILS %.3f m/s, %.2f (max %d); ux at 0.04 s %.2f / %.2f / %.2f mm\n",

@@ -225,10 +225,10 @@ TEST(Participant, ImplicitWindowsConverge) {
   int itExplicit = 0, itAitken = 0, itIqn = 0;
   fsi::InterfaceOptions o;
   const double yExplicit = springPlate(o, 60, &itExplicit);
-  o.coupling = fsi::InterfaceOptions::Coupling::Aitken;
+  o.coupling = fsi::Coupling::Aitken;
   o.tolerance = 1e-6;
   const double yAitken = springPlate(o, 60, &itAitken);
-  o.coupling = fsi::InterfaceOptions::Coupling::IqnIls;
+  o.coupling = fsi::Coupling::IqnIls;
   const double yIqn = springPlate(o, 60, &itIqn);
   EXPECT_EQ(itExplicit, 1);
   EXPECT_GT(itAitken, 1);
@@ -280,8 +280,7 @@ void drive(fsi::Participant& p, int from, int to, double& y, double& vy,
 // bit, explicit and implicit (IQN-ILS, whose reused columns are part of
 // the checkpoint).
 TEST(Participant, CheckpointRestartRepeatsTheWindowsBitForBit) {
-  for (auto scheme :
-       {fsi::InterfaceOptions::Coupling::Explicit, fsi::InterfaceOptions::Coupling::IqnIls}) {
+  for (auto scheme : {fsi::Coupling::Explicit, fsi::Coupling::IqnIls}) {
     fsi::InterfaceOptions o;
     o.coupling = scheme;
     o.tolerance = 1e-6;

@@ -114,7 +114,7 @@ class Coupler {
   /// The last step's final interface residual relative to the interface
   /// displacement (0 when explicit).
   double residual() const { return residual_; }
-  SolidSpec::Coupling scheme() const { return scheme_; }
+  Coupling scheme() const { return scheme_; }
 
   double time() const { return sim_->time(); }
   /// A time the steps must land on (sph::Simulation::setStop).
@@ -195,7 +195,7 @@ class Coupler {
   std::size_t solidCount_ = 0;
   double couplingSeconds_ = 0.0;
   // Implicit coupling.
-  SolidSpec::Coupling scheme_ = SolidSpec::Coupling::Explicit;
+  Coupling scheme_ = Coupling::Explicit;
   double tolerance_ = 1e-4;
   int maxIterations_ = 20;
   int iterations_ = 1;

@@ -14,6 +14,7 @@
 ///    transpose of the motion map. Since sum_a N_a = 1 the total force is
 ///    kept, and since the points sit at sum_a N_a x_a the total moment about
 ///    any point is kept too, both to round-off.
+#include <fsi/Coupling.hpp>
 #include <fsi/ElasticSolid.hpp>
 #include <fsi/Structure.hpp>
 #include <limits>
@@ -40,7 +41,6 @@ struct SolidSpec {
   /// implicit sub-iterations relaxed by Aitken or IQN-ILS. The coupler
   /// takes the scheme, tolerance and iteration cap of its solids (the case
   /// reader makes them agree).
-  enum class Coupling { Explicit, Aitken, IqnIls };
   Coupling coupling = Coupling::Explicit;
   double coupling_tolerance = 1e-4;
   int coupling_iterations = 20;

@@ -26,6 +26,9 @@ class LoadsH5 {
   void append(double t, const std::vector<double>& values);
   /// Rows written so far.
   std::uint64_t rows() const;
+  /// Cuts the history back to its first `rows` rows (at most rows()).
+  void truncate(std::uint64_t rows);
+  const std::string& path() const;
 
  private:
   struct Impl;

@@ -33,6 +33,7 @@
 /// No PETSc, Eigen, VTK or toml++ type appears here; the dimension is the
 /// case's (2 or 3), chosen at run time.
 #include <cstdint>
+#include <fsi/Coupling.hpp>
 #include <fsi/Error.hpp>
 #include <memory>
 #include <span>
@@ -53,7 +54,6 @@ struct InterfaceOptions {
   /// code repeats each window (requiresReadingCheckpoint()) until the
   /// displacements it writes agree with those the fluid saw, within
   /// `tolerance` relative to the displacement; at most `max_iterations`.
-  enum class Coupling { Explicit, Aitken, IqnIls };
   Coupling coupling = Coupling::Explicit;
   double tolerance = 1e-4;
   int max_iterations = 20;

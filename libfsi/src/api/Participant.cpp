@@ -149,7 +149,7 @@ struct __attribute__((visibility("hidden"))) Participant::Impl {
             c.time(), h));
       c.step();
       // Implicit windows may be repeated: their frames wait for complete().
-      if (opt.coupling == InterfaceOptions::Coupling::Explicit) frame(c);
+      if (opt.coupling == Coupling::Explicit) frame(c);
     }
     ext->endWindow();
     setStop(c, endTime());
@@ -213,9 +213,8 @@ struct __attribute__((visibility("hidden"))) Participant::Impl {
       setWritten(x);  // the state the fluid's window ends with
       return complete();
     }
-    detail::relax(opt.coupling == InterfaceOptions::Coupling::IqnIls,
-                  opt.coupling == InterfaceOptions::Coupling::Aitken, iteration, omega, relax, x,
-                  xt, r);
+    detail::relax(opt.coupling == Coupling::IqnIls, opt.coupling == Coupling::Aitken, iteration,
+                  omega, relax, x, xt, r);
     with([&](auto& c) { c.restore(snapshot(c)); });
     setWritten(x);
     ++iteration;
@@ -332,8 +331,8 @@ void Participant::initialize() {
   translated("initialize()", [&] {
     const bool implicitSolid =
         std::any_of(m.cs.solids.begin(), m.cs.solids.end(),
-                    [](const auto& s) { return s.coupling != SolidSpec::Coupling::Explicit; });
-    const bool implicitHere = m.opt.coupling != InterfaceOptions::Coupling::Explicit;
+                    [](const auto& s) { return s.coupling != Coupling::Explicit; });
+    const bool implicitHere = m.opt.coupling != Coupling::Explicit;
     if (implicitHere &&
         (implicitSolid || std::any_of(m.cs.solids.begin(), m.cs.solids.end(),
                                       [](const auto& s) { return s.advance_every > 1; })))
@@ -364,7 +363,7 @@ void Participant::initialize() {
     }
     m.with([&](auto& c) { m.setStop(c, m.endTime()); });
   });
-  m.needWrite = m.opt.coupling != InterfaceOptions::Coupling::Explicit;
+  m.needWrite = m.opt.coupling != Coupling::Explicit;
   m.stage = Stage::Initialized;
 }
 
@@ -409,7 +408,7 @@ void Participant::advance(double dt) {
                 Error::Kind::Input);
   if (m.iteration == 0) dt = std::min(dt, left);
   translated("advance()", [&] {
-    if (m.opt.coupling == InterfaceOptions::Coupling::Explicit)
+    if (m.opt.coupling == Coupling::Explicit)
       m.with([&](auto& c) { m.window(c, dt); });
     else
       m.implicitAdvance(dt);
@@ -485,7 +484,7 @@ void Participant::readCheckpoint(const std::string& path) {
     m.omega = clock[1];
     detail::loadReuse(m.relax, bag, "participant/iqn/");
     m.with([&](auto& c) { m.setStop(c, m.endTime()); });
-    m.needWrite = m.opt.coupling != InterfaceOptions::Coupling::Explicit;
+    m.needWrite = m.opt.coupling != Coupling::Explicit;
     m.needRead = false;
   });
 }

@@ -77,7 +77,7 @@ int fsi_create_with_options(const char* case_file, const char* name, int layers,
   fsi::InterfaceOptions o;
   if (name) o.name = name;
   o.layers = layers;
-  o.coupling = static_cast<fsi::InterfaceOptions::Coupling>(coupling);
+  o.coupling = static_cast<fsi::Coupling>(coupling);
   o.tolerance = tolerance;
   o.max_iterations = max_iterations;
   if (output) o.output = output;

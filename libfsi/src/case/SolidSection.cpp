@@ -124,14 +124,13 @@ fsi::SolidSpec SolidReader::read(const Table& t, const sph::CaseParams& fluid,
   for (std::size_t k = 0; k < s.wetted.size(); ++k)
     checkGroup(t, "wetted", *t.get("wetted")->as_array()->get(k), s.wetted[k], p.mesh);
   s.layers = integerOr(t, "layers");
-  static constexpr fsi::SolidSpec::Coupling schemes[] = {fsi::SolidSpec::Coupling::Explicit,
-                                                         fsi::SolidSpec::Coupling::Aitken,
-                                                         fsi::SolidSpec::Coupling::IqnIls};
+  static constexpr fsi::Coupling schemes[] = {fsi::Coupling::Explicit, fsi::Coupling::Aitken,
+                                              fsi::Coupling::IqnIls};
   s.coupling = schemes[choiceOr(t, "coupling")];
   s.coupling_tolerance = numberOr(t, "coupling_tolerance");
   s.coupling_iterations = integerOr(t, "coupling_iterations");
   s.advance_every = integerOr(t, "advance_every");
-  if (s.advance_every > 1 && s.coupling != fsi::SolidSpec::Coupling::Explicit)
+  if (s.advance_every > 1 && s.coupling != fsi::Coupling::Explicit)
     fail(t.keyPos("advance_every"),
          fmt::format("key '{}': advance_every > 1 needs coupling = \"explicit\" (implicit "
                      "sub-iterations repeat every fluid step)",

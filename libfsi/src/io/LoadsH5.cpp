@@ -85,6 +85,18 @@ LoadsH5::~LoadsH5() = default;
 
 std::uint64_t LoadsH5::rows() const { return impl_->rows; }
 
+const std::string& LoadsH5::path() const { return impl_->path; }
+
+void LoadsH5::truncate(std::uint64_t rows) {
+  Impl& I = *impl_;
+  if (rows == I.rows) return;
+  if (rows > I.rows) throw Error("HDF5 loads file " + I.path + ": cannot truncate beyond its end");
+  const hsize_t dims[2] = {rows, I.cols};
+  I.check(H5Dset_extent(I.dset, dims) >= 0, "H5Dset_extent");
+  I.check(H5Fflush(I.file, H5F_SCOPE_LOCAL) >= 0, "H5Fflush");
+  I.rows = rows;
+}
+
 void LoadsH5::append(double t, const std::vector<double>& values) {
   Impl& I = *impl_;
   if (values.size() + 1 != I.cols) throw Error("HDF5 loads file " + I.path + ": wrong row length");

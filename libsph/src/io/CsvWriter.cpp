@@ -61,4 +61,17 @@ void CsvWriter::row(double t, const std::vector<double>& values) {
   bytes_ += line.size();
 }
 
+void CsvWriter::truncate(std::uintmax_t bytes) {
+  if (bytes == bytes_) return;
+  if (bytes > bytes_) throw Error("CSV " + path_.string() + ": cannot truncate beyond its end");
+  out_.close();
+  std::error_code ec;
+  std::filesystem::resize_file(path_, bytes, ec);
+  if (ec) throw WriteError("cannot cut " + path_.string() + " back: " + ec.message());
+  errno = 0;
+  out_.open(path_, std::ios::binary | std::ios::app);
+  if (!out_) throwWriteError(path_, "cannot open it");
+  bytes_ = bytes;
+}
+
 }  // namespace sph::io

@@ -21,6 +21,9 @@ class CsvWriter {
   CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns,
             std::uintmax_t resumeAt);
   void row(double t, const std::vector<double>& values);
+  /// Cuts the file back to `bytes` (at least the header, at most bytes()),
+  /// rows appending from there (a rollback to an earlier length).
+  void truncate(std::uintmax_t bytes);
   /// Bytes written to the file so far (header included).
   std::uintmax_t bytes() const { return bytes_; }
   const std::filesystem::path& path() const { return path_; }
