@@ -64,6 +64,15 @@ function(sphfsi_export_only target map)
   set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${map})
 endfunction()
 
+# A shared library compiled as its static twin: -fPIC alone makes g++
+# treat every global function as interposable, and so not inline it, which
+# moved last bits (a solid's particle sites at t = 0 differed by an ulp
+# between the command and the coupler API). Interposing is impossible here
+# anyway: the version scripts export the API only.
+function(sphfsi_same_code_as_static target)
+  target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-semantic-interposition>)
+endfunction()
+
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 if(SPHFSI_FUZZ)
   # clang 14 rejects libsph's OpenMP regions inside generic lambdas ("reference

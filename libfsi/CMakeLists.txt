@@ -57,4 +57,5 @@ if(SPHFSI_SHARED)
   target_link_libraries(sphfsi_fsi PUBLIC sphfsi_sph
     PRIVATE sphfsi_options fmt::fmt ${FSI_PRIVATE_DEPS})
   sphfsi_export_only(sphfsi_fsi ${PROJECT_SOURCE_DIR}/cmake/fsi.map)
+  sphfsi_same_code_as_static(sphfsi_fsi)
 endif()

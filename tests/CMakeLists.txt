@@ -43,7 +43,9 @@ gtest_discover_tests(fsi_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 if(SPHFSI_SHARED)
   add_executable(participant_tests unit/test_participant.cpp)
   target_link_libraries(participant_tests PRIVATE sphfsi_fsi GTest::gtest_main)
-  target_compile_definitions(participant_tests PRIVATE SPHFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(participant_tests PRIVATE SPHFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SPHFSI_COMMAND="$<TARGET_FILE:sphfsi>")
+  add_dependencies(participant_tests sphfsi)
   gtest_discover_tests(participant_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
   add_test(NAME install.examples
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR}

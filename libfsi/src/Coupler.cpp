@@ -46,12 +46,13 @@ Coupler<D>::Coupler(const sph::CaseParams& fluid, std::vector<BodySpec> bodies,
   exchange_.resize(structures_.size());
   state_.resize(structures_.size());
   subcycles_.assign(structures_.size(), 1);
+  fixedPoint_ = std::make_unique<detail::FixedPoint>();
   if (!solids.empty()) {
     scheme_ = solids.front().coupling;
-    tolerance_ = solids.front().coupling_tolerance;
-    maxIterations_ = solids.front().coupling_iterations;
+    fixedPoint_->scheme = scheme_;
+    fixedPoint_->tolerance = solids.front().coupling_tolerance;
+    fixedPoint_->max_iterations = solids.front().coupling_iterations;
   }
-  relax_ = std::make_unique<detail::IqnIls>();
   windows_.resize(structures_.size());
   for (std::size_t k = 0; k < solids.size(); ++k) {
     Window& w = windows_[specs_.size() + k];
@@ -72,6 +73,11 @@ Coupler<D>::Coupler(const sph::CaseParams& fluid, std::vector<BodySpec> bodies,
 
 template <int D>
 Coupler<D>::~Coupler() = default;
+
+template <int D>
+double Coupler<D>::residual() const {
+  return fixedPoint_->residual;
+}
 
 template <int D>
 const RigidBody& Coupler<D>::body(std::size_t k) const {
@@ -183,14 +189,14 @@ void Coupler<D>::implicitStep() {
   std::vector<Structure::State> atStart;
   for (const auto& s : structures_) atStart.push_back(s->saveState());
   const double dt = sim.nextDt();
-  std::vector<double> x, xt, r, reference;
+  std::vector<double> x, xt, reference;
   {
     ScopeTimer timer{couplingSeconds_};
     // 1. Predictor: the structures advance under the loads of t^n (the
     //    explicit step's motion).
     advanceStructures(dt);
     interfaceVector(x);
-    relax_->beginStep();
+    fixedPoint_->beginStep();
   }
   for (const auto& s : structures_)
     for (const Vec3& p : s->referencePoints())
@@ -213,30 +219,12 @@ void Coupler<D>::implicitStep() {
     for (std::size_t k = 0; k < structures_.size(); ++k) structures_[k]->restoreState(atStart[k]);
     advanceStructures(dt);
     interfaceVector(xt);
-    // 4. Residual on the positions, relative to the interface's
-    //    displacement from its reference (floor: 1e-9 m per point).
-    r.resize(x.size());
-    double rn = 0.0, un = 0.0;
-    std::size_t pos = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) r[i] = xt[i] - x[i];
-    for (std::size_t j = 0; j < reference.size(); ++j) {
-      const std::size_t i = (j / D) * 2 * D + j % D;  // position entries of point j / D
-      rn += r[i] * r[i];
-      un += (xt[i] - reference[j]) * (xt[i] - reference[j]);
-      ++pos;
-    }
-    const double floor2 = 1e-18 * static_cast<double>(pos);
-    residual_ = std::sqrt(rn / std::max(un, floor2));
-    if (rn <= tolerance_ * tolerance_ * std::max(un, floor2)) {
-      converged_ = true;
-      break;
-    }
-    if (iterations_ >= maxIterations_) break;
-    // 5. Relaxation: the next interface motion.
-    detail::relax(scheme_ == Coupling::IqnIls, scheme_ == Coupling::Aitken, iterations_, omega_,
-                  *relax_, x, xt, r);
+    // 4. Converged (the positions' residual within the tolerance of the
+    //    interface's displacement from its reference), or 5. relaxed: the
+    //    next interface motion.
+    if (fixedPoint_->finished(iterations_, D, reference, x, xt, converged_)) break;
   }
-  relax_->endStep();
+  fixedPoint_->endStep();
 }
 
 template <int D>
@@ -446,8 +434,8 @@ void Coupler<D>::checkpoint(StateBag& bag) const {
     bag.put("structure/" + std::to_string(k), structures_[k]->saveState());
   }
   bag.putText("coupler/structure_names", names);
-  bag.putReal("coupler/aitken_factor", omega_);
-  detail::saveReuse(*relax_, bag, "coupler/iqn/");
+  bag.putReal("coupler/aitken_factor", fixedPoint_->omega);
+  detail::saveReuse(fixedPoint_->iqn, bag, "coupler/iqn/");
   for (std::size_t k = 0; k < windows_.size(); ++k) {
     const Window& w = windows_[k];
     if (w.every == 1) continue;
@@ -533,8 +521,8 @@ void Coupler<D>::resume(const StateBag& bag) {
   sim_->restoreState(f);
   for (std::size_t k = 0; k < structures_.size(); ++k)
     structures_[k]->restoreState(bag.real("structure/" + std::to_string(k)));
-  omega_ = bag.real1("coupler/aitken_factor");
-  detail::loadReuse(*relax_, bag, "coupler/iqn/");
+  fixedPoint_->omega = bag.real1("coupler/aitken_factor");
+  detail::loadReuse(fixedPoint_->iqn, bag, "coupler/iqn/");
   collectLoads();
   for (std::size_t k = 0; k < structures_.size(); ++k) {
     Window& w = windows_[k];

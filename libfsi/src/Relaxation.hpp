@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <fsi/Coupling.hpp>
 #include <fsi/StateBag.hpp>
 #include <string>
 #include <utility>
@@ -144,5 +145,47 @@ inline void relax(bool iqnIls, bool aitken, int iteration, double& omega, IqnIls
   if (aitken) iqn.rPrev = r;
   for (std::size_t i = 0; i < x.size(); ++i) x[i] += w * r[i];
 }
+
+/// The one implicit-coupling loop's test and update, for the coupler's
+/// solids and an external code's interface alike: with x the interface
+/// motion the fluid is given (per point: D position or displacement
+/// components, then D velocity components), xt = S(F(x)) what the
+/// structures answer the fluid's loads with, and `reference` the points'
+/// reference positions (D per point; zero where x holds displacements),
+/// the iteration has converged when the positions' residual |xt - x| is
+/// within `tolerance` of the interface's displacement |xt - reference|
+/// (floor: 1e-9 m per position component). Otherwise x is relaxed towards
+/// xt (Aitken or IQN-ILS: relax()).
+struct FixedPoint {
+  Coupling scheme = Coupling::Explicit;
+  double tolerance = 1e-4;
+  int max_iterations = 20;
+  double omega = 0.5;  ///< Aitken's factor, carried from step to step
+  IqnIls iqn;
+  double residual = 0.0;  ///< the last test's relative residual
+
+  void beginStep() { iqn.beginStep(); }
+  void endStep() { iqn.endStep(); }
+  /// After sub-iteration `iteration` (1-based) of a step: true when it is
+  /// the last (converged, or the cap reached; `converged` says which),
+  /// else x becomes the next iterate.
+  bool finished(int iteration, std::size_t D, const std::vector<double>& reference,
+                std::vector<double>& x, const std::vector<double>& xt, bool& converged) {
+    std::vector<double> r(x.size());
+    double rn = 0.0, un = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) r[i] = xt[i] - x[i];
+    for (std::size_t j = 0; j < reference.size(); ++j) {
+      const std::size_t i = (j / D) * 2 * D + j % D;  // position entries of point j / D
+      rn += r[i] * r[i];
+      un += (xt[i] - reference[j]) * (xt[i] - reference[j]);
+    }
+    const double floor2 = 1e-18 * static_cast<double>(reference.size());
+    residual = std::sqrt(rn / std::max(un, floor2));
+    converged = rn <= tolerance * tolerance * std::max(un, floor2);
+    if (converged || iteration >= max_iterations) return true;
+    relax(scheme == Coupling::IqnIls, scheme == Coupling::Aitken, iteration, omega, iqn, x, xt, r);
+    return false;
+  }
+};
 
 }  // namespace fsi::detail

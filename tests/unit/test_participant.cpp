@@ -4,10 +4,15 @@
 // documented messages and C error codes, and the implicit windows.
 #include <fsi/fsi.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fsi/Participant.hpp>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -313,6 +318,76 @@ TEST(Participant, CheckpointRestartRepeatsTheWindowsBitForBit) {
     r.initialize();
     EXPECT_ERROR(r.readCheckpoint(ck), Input, "a checkpoint of 4 interface nodes");
   }
+}
+
+/// The bytes of a file ("" when it cannot be read).
+std::string bytesOf(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The API runs a case file as sphfsi run does (one driver, fsi::Driver):
+// with a [[load_mesh]], probes and a solid, the files the command writes
+// are written by the API too, byte for byte, the external structure held
+// at rest in the dry corner (where no fluid particle sees it, so that it
+// changes no sum; its own particles are in the API's frames, which are
+// therefore not compared, and its loads file is the API's own).
+TEST(Participant, RunsTheCaseAsTheCommandDoes) {
+  namespace fs = std::filesystem;
+  const std::string file = std::string(SPHFSI_SOURCE_DIR) + "/tests/data/api_and_command2d.toml";
+  const fs::path base = fs::temp_directory_path() / ("sphfsi_api_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  const fs::path cmdOut = base / "command", apiOut = base / "api";
+  const std::string cmd = std::string(SPHFSI_COMMAND) + " run " + file + " --threads 2 -o " +
+                          cmdOut.string() + " > " + (base / "command.log").string();
+  fs::create_directories(base);
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  {
+    fsi::InterfaceOptions o;
+    o.name = "dry_box";
+    o.output = apiOut.string();
+    o.threads = 2;
+    fsi::Participant p(file, o);
+    // A square 4 cm on a side, above the water and away from the walls.
+    p.setInterfaceMesh(std::vector<double>{0.15, 0.3, 0.19, 0.3, 0.19, 0.34, 0.15, 0.34},
+                       kSegments);
+    p.initialize();
+    std::vector<double> zero(8, 0.0), f(8);
+    while (p.isCouplingOngoing()) {
+      p.readForces(f);
+      p.writeDisplacements(zero);
+      p.writeVelocities(zero);
+      p.advance(p.fluidTimeStepSize());
+    }
+    p.finalize();
+  }
+  std::vector<std::string> same{"probes.csv",
+                                "diagnostics.csv",
+                                "api_and_command2d.pvd",
+                                "loads/plate.csv",
+                                "loads/plate.h5",
+                                "loads/plate_motion.csv",
+                                "loads/post.csv",
+                                "loads/post.h5",
+                                "loads/plate_fe_nodal.csv",
+                                "loads/plate_fe_nodal.h5",
+                                "loads/plate_fe_nodal.mesh",
+                                "solids/post.csv"};
+  for (int k = 0; k < 3; ++k)
+    same.push_back("frames/api_and_command2d_post_00000" + std::to_string(k) + ".vtu");
+  for (const std::string& rel : same) {
+    const std::string a = bytesOf(cmdOut / rel), b = bytesOf(apiOut / rel);
+    EXPECT_FALSE(a.empty()) << rel << " is missing from the command's run";
+    EXPECT_TRUE(a == b) << rel << " differs between the command and the API";
+  }
+  // The API's own: its interface's loads, and the run's log.
+  EXPECT_TRUE(fs::exists(apiOut / "loads" / "dry_box.csv"));
+  const std::string log = bytesOf(apiOut / "log.txt");
+  EXPECT_NE(log.find("interface 'dry_box'"), std::string::npos) << log;
+  EXPECT_NE(log.find("done      t = 0.02 s"), std::string::npos) << log;
+  if (!::testing::Test::HasFailure()) fs::remove_all(base);  // kept to look at otherwise
 }
 
 }  // namespace

@@ -27,7 +27,7 @@
 namespace fsi {
 
 namespace detail {
-struct IqnIls;
+struct FixedPoint;
 }
 struct StateBag;
 
@@ -113,7 +113,7 @@ class Coupler {
   bool converged() const { return converged_; }
   /// The last step's final interface residual relative to the interface
   /// displacement (0 when explicit).
-  double residual() const { return residual_; }
+  double residual() const;
   Coupling scheme() const { return scheme_; }
 
   double time() const { return sim_->time(); }
@@ -194,15 +194,11 @@ class Coupler {
   std::vector<int> subcycles_;
   std::size_t solidCount_ = 0;
   double couplingSeconds_ = 0.0;
-  // Implicit coupling.
+  // Implicit coupling: the scheme, and its loop's test and relaxation.
   Coupling scheme_ = Coupling::Explicit;
-  double tolerance_ = 1e-4;
-  int maxIterations_ = 20;
   int iterations_ = 1;
   bool converged_ = true;
-  double residual_ = 0.0;
-  double omega_ = 0.5;  ///< Aitken's factor, carried from step to step
-  std::unique_ptr<detail::IqnIls> relax_;
+  std::unique_ptr<detail::FixedPoint> fixedPoint_;
   /// Fluid sub-cycling (SolidSpec::advance_every > 1): per structure, the
   /// window's length in fluid steps (1: none), its start and end times and
   /// interface states, and the loads' impulse over the window per point.

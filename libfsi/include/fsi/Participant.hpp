@@ -57,9 +57,19 @@ struct InterfaceOptions {
   Coupling coupling = Coupling::Explicit;
   double tolerance = 1e-4;
   int max_iterations = 20;
-  /// Folder for the fluid's frames (ParaView: <case>.pvd listing .vtp
-  /// files at the case's output.frame_interval); empty: no output.
+  /// The run's folder: every file `sphfsi run` of the case writes there
+  /// (frames with the solids' beside them, probes.csv, diagnostics.csv,
+  /// loads/ of the case's bodies and solids, their [[load_mesh]] nodal
+  /// loads, solids/), and loads/<name>.csv and .h5 of this interface, and
+  /// log.txt, the run's log (its set-up, progress and warnings). A failure
+  /// (NaN, fluid lost, dt collapse) writes the last good state into
+  /// checkpoints/ there. Empty: nothing is written.
   std::string output;
+  /// OpenMP threads of the fluid (omp_set_num_threads at initialize());
+  /// 0: OpenMP's default (OMP_NUM_THREADS, else every core).
+  int threads = 0;
+  /// The run's log lines also to standard output.
+  bool echo = false;
 };
 
 class Participant {
@@ -145,7 +155,8 @@ class Participant {
   /// is not a checkpoint of this case and mesh.
   void readCheckpoint(const std::string& path);
 
-  /// Ends the coupling; every later call throws.
+  /// Ends the coupling: the run's last frame and rows are written (its
+  /// end state, as `sphfsi run` ends), and every later call throws.
   void finalize();
 
  private:

@@ -1,13 +1,19 @@
 #include <fmt/format.h>
+#include <omp.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fsi/Case.hpp>
 #include <fsi/Coupler.hpp>
+#include <fsi/Driver.hpp>
 #include <fsi/Participant.hpp>
 #include <fsi/StateBag.hpp>
+#include <fstream>
 #include <optional>
 #include <sph/Error.hpp>
-#include <sph/io/FrameWriter.hpp>
+#include <sph/io/WriteGuard.hpp>
 #include <unordered_map>
 
 #include "../Relaxation.hpp"
@@ -48,40 +54,46 @@ Error inputError(const std::string& what) { return Error(what, Error::Kind::Inpu
 
 }  // namespace
 
+/// The run's lines into <output>/log.txt (when the participant writes
+/// output) and, with InterfaceOptions::echo, to stdout.
+class LogObserver final : public RunObserver {
+ public:
+  void open(const std::filesystem::path& file, bool echo) {
+    echo_ = echo;
+    if (file.empty()) return;
+    errno = 0;
+    log_.open(file, std::ios::binary | std::ios::trunc);
+    if (!log_) sph::io::throwWriteError(file, "cannot open it");
+  }
+  void line(const std::string& text) override {
+    if (log_.is_open()) log_ << text << '\n' << std::flush;
+    if (echo_) std::printf("%s\n", text.c_str()), std::fflush(stdout);
+  }
+
+ private:
+  std::ofstream log_;
+  bool echo_ = false;
+};
+
 // Hidden: its members are not part of the library's exported API.
 struct __attribute__((visibility("hidden"))) Participant::Impl {
-  fsi::Case cs;
+  Case cs;
+  std::string casePath;  ///< the case file, when made from one (kept in checkpoints)
   InterfaceOptions opt;
   Stage stage = Stage::Created;
   int dim = 2;
   std::optional<SurfaceMesh> mesh;  ///< checked by setInterfaceMesh(), used by initialize()
-  std::unique_ptr<Coupler<2>> c2;
-  std::unique_ptr<Coupler<3>> c3;
+  LogObserver log;
+  std::unique_ptr<Driver> run;  ///< the case's run, the external structure last
   ExternalStructure* ext = nullptr;
-  std::unique_ptr<sph::io::FrameWriter> frames;
-  double nextFrame = 0.0;
-  std::int64_t frameCount = 1;
   // Implicit coupling.
   bool needWrite = false, needRead = false;
   int iteration = 0;   ///< 0: no window under way
   int iterations = 1;  ///< of the last completed window
-  double windowStart = 0.0, windowDt = 0.0, omega = 0.5;
-  Coupler<2>::Snapshot snap2;
-  Coupler<3>::Snapshot snap3;
-  Coupler<2>::Snapshot& snapshot(const Coupler<2>&) { return snap2; }
-  Coupler<3>::Snapshot& snapshot(const Coupler<3>&) { return snap3; }
+  double windowStart = 0.0, windowDt = 0.0;
+  Driver::Mark mark;      ///< the run at the window's start
   std::vector<double> x;  ///< the nodes' state the fluid last saw (u, v per node)
-  detail::IqnIls relax;
-
-  template <class F>
-  auto with(F&& f) {
-    return dim == 2 ? f(*c2) : f(*c3);
-  }
-  template <class F>
-  auto with(F&& f) const {
-    return dim == 2 ? f(static_cast<const Coupler<2>&>(*c2))
-                    : f(static_cast<const Coupler<3>&>(*c3));
-  }
+  detail::FixedPoint fixedPoint;
 
   std::size_t nodeCount() const { return mesh ? mesh->nodes().size() : 0; }
 
@@ -121,46 +133,28 @@ struct __attribute__((visibility("hidden"))) Participant::Impl {
       for (int d = 0; d < dim; ++d) out[a][d] = in[a * static_cast<std::size_t>(dim) + d];
   }
 
-  double now() const {
-    return with([](const auto& c) { return c.time(); });
-  }
   double endTime() const { return cs.fluid.numerics.end_time; }
 
-  template <int D>
-  void setStop(Coupler<D>& c, double windowEnd) {
-    double stop = windowEnd;
-    if (frames && nextFrame < stop) stop = nextFrame;
-    c.setStop(stop);
-  }
-
   /// The fluid's steps over [t, t + dt] with the external nodes moving
-  /// from their state at t to the written one; frames on the way.
-  template <int D>
-  void window(Coupler<D>& c, double dt) {
-    const double t1 = c.time() + dt;
+  /// from their state at t to the written one: the run's steps, with their
+  /// guards and outputs.
+  void window(double dt) {
+    const double t1 = run->time() + dt;
     ext->beginWindow(dt);
-    while (c.time() < t1) {
-      setStop(c, t1);
-      const double h = c.fluid().nextDt();
+    // A window of the fluid's own next dt is that one step, as the
+    // command's run takes it; a longer one ends on a stop at its end.
+    const bool oneStep = dt == run->nextDt();
+    while (run->time() < t1) {
+      if (!oneStep) run->setStop(t1);
+      const double h = run->nextDt();
       if (!(h > 0.0) || !std::isfinite(h) || h < 1e-12 * endTime())
         throw Error(fmt::format(
             "advance(): the fluid became unstable at t = {:.6g} s (dt = {:.3g} s); reduce "
             "numerics.cfl or the spacing, or check the displacements written",
-            c.time(), h));
-      c.step();
-      // Implicit windows may be repeated: their frames wait for complete().
-      if (opt.coupling == Coupling::Explicit) frame(c);
+            run->time(), h));
+      run->step();
     }
     ext->endWindow();
-    setStop(c, endTime());
-  }
-
-  template <int D>
-  void frame(const Coupler<D>& c) {
-    if (!frames || c.time() < nextFrame) return;
-    frames->write(c.fluid());
-    while (nextFrame <= c.time())
-      nextFrame = static_cast<double>(++frameCount) * cs.fluid.output.frame_interval;
   }
 
   /// The external nodes' written state as one vector (u, v per node).
@@ -179,46 +173,44 @@ struct __attribute__((visibility("hidden"))) Participant::Impl {
     }
   }
 
+  // One iteration of an implicit window: the first runs the window from
+  // the written state; each later one tests the state written since
+  // against the one the fluid saw (the coupler's loop's test,
+  // detail::FixedPoint), and either completes the window or repeats it
+  // from its start (the run rolled back, its outputs cut back) with the
+  // relaxed state.
   void implicitAdvance(double dt) {
     std::vector<double> xt;
     written(xt);
     if (iteration == 0) {
-      windowStart = now();
+      windowStart = run->time();
       windowDt = dt;
-      with([&](auto& c) { c.save(snapshot(c)); });
-      relax.beginStep();
+      run->mark(mark);
+      fixedPoint.beginStep();
       x = xt;
       iteration = 1;
-      with([&](auto& c) { window(c, dt); });
+      window(dt);
       if (opt.max_iterations <= 1) return complete();
       needRead = true;
       return;
     }
     if (dt != windowDt)
       throw Error(fmt::format("advance(): an iteration of the window from t = {:.9g} s must repeat "
-                              "its dt = {:.9g} s "
-                              "(got {:.9g} s)",
+                              "its dt = {:.9g} s (got {:.9g} s)",
                               windowStart, windowDt, dt),
                   Error::Kind::Input);
-    // The residual of the positions (u entries), relative to the displacement.
-    std::vector<double> r(x.size());
-    double rn = 0.0, un = 0.0;
-    const std::size_t D = static_cast<std::size_t>(dim);
-    for (std::size_t i = 0; i < x.size(); ++i) r[i] = xt[i] - x[i];
-    for (std::size_t i = 0; i < x.size(); ++i)
-      if ((i / D) % 2 == 0) rn += r[i] * r[i], un += xt[i] * xt[i];
-    const double floor2 = 1e-18 * static_cast<double>(nodeCount());
-    if (rn <= opt.tolerance * opt.tolerance * std::max(un, floor2) ||
-        iteration >= opt.max_iterations) {
+    // x holds displacements: their reference is zero.
+    const std::vector<double> reference(nodeCount() * static_cast<std::size_t>(dim), 0.0);
+    bool converged = false;
+    if (fixedPoint.finished(iteration, static_cast<std::size_t>(dim), reference, x, xt,
+                            converged)) {
       setWritten(x);  // the state the fluid's window ends with
       return complete();
     }
-    detail::relax(opt.coupling == Coupling::IqnIls, opt.coupling == Coupling::Aitken, iteration,
-                  omega, relax, x, xt, r);
-    with([&](auto& c) { c.restore(snapshot(c)); });
+    run->rollback(mark);
     setWritten(x);
     ++iteration;
-    with([&](auto& c) { window(c, dt); });
+    window(dt);
     needRead = true;
   }
 
@@ -227,8 +219,7 @@ struct __attribute__((visibility("hidden"))) Participant::Impl {
     iteration = 0;
     needRead = false;
     needWrite = true;
-    relax.endStep();
-    with([&](const auto& c) { frame(c); });
+    fixedPoint.endStep();
   }
 };
 
@@ -245,6 +236,7 @@ Participant::Participant(const std::string& caseFile, const InterfaceOptions& op
   });
   impl_->opt = options;
   impl_->dim = impl_->cs.fluid.dimension;
+  impl_->casePath = std::filesystem::absolute(caseFile).lexically_normal().string();
 }
 
 Participant::Participant(const sph::CaseParams& fluid, const InterfaceOptions& options)
@@ -341,7 +333,8 @@ void Participant::initialize() {
           "case's own implicitly coupled or fluid-sub-cycling solids");
     if (m.opt.max_iterations < 1 || !(m.opt.tolerance > 0.0))
       throw Error("initialize(): max_iterations must be >= 1 and tolerance > 0");
-    if (!m.cs.petsc_options.empty()) insertOptions(m.cs.petsc_options);
+    if (m.opt.threads < 0) throw Error("initialize(): threads must be >= 0 (0: OpenMP's default)");
+    if (m.opt.threads > 0) omp_set_num_threads(m.opt.threads);
     std::unique_ptr<ExternalStructure> ext;
     try {
       ext = std::make_unique<ExternalStructure>(m.opt.name, *m.mesh, m.cs.fluid.numerics.spacing,
@@ -352,17 +345,28 @@ void Participant::initialize() {
     m.ext = ext.get();
     std::vector<std::unique_ptr<Structure>> others;
     others.push_back(std::move(ext));
-    if (m.dim == 2)
-      m.c2 = std::make_unique<Coupler<2>>(m.cs.fluid, m.cs.bodies, m.cs.solids, std::move(others));
-    else
-      m.c3 = std::make_unique<Coupler<3>>(m.cs.fluid, m.cs.bodies, m.cs.solids, std::move(others));
-    if (!m.opt.output.empty() && m.cs.fluid.output.frame_interval > 0.0) {
-      m.frames = std::make_unique<sph::io::FrameWriter>(m.opt.output, m.cs.fluid.name);
-      m.with([&](const auto& c) { m.frames->write(c.fluid()); });
-      m.nextFrame = m.cs.fluid.output.frame_interval;
+    // The case's run, as sphfsi run has it, but for its checkpoints: the
+    // external code's structure is not in them, so the API writes one only
+    // when asked (writeCheckpoint()), the code saving its own beside it.
+    RunOptions ro;
+    ro.output = m.opt.output;
+    ro.checkpoint_steps = 0;
+    ro.checkpoint_seconds = 0.0;
+    ro.case_path = m.casePath;
+    if (!ro.output.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(ro.output, ec);
+      if (ec)
+        throw Error("initialize(): cannot create the output folder " + ro.output.string() + ": " +
+                    ec.message());
     }
-    m.with([&](auto& c) { m.setStop(c, m.endTime()); });
+    m.log.open(ro.output.empty() ? std::filesystem::path() : ro.output / "log.txt", m.opt.echo);
+    m.run = std::make_unique<Driver>(m.cs, ro, &m.log, std::move(others));
+    m.run->start();
   });
+  m.fixedPoint.scheme = m.opt.coupling;
+  m.fixedPoint.tolerance = m.opt.tolerance;
+  m.fixedPoint.max_iterations = m.opt.max_iterations;
   m.needWrite = m.opt.coupling != Coupling::Explicit;
   m.stage = Stage::Initialized;
 }
@@ -409,7 +413,7 @@ void Participant::advance(double dt) {
   if (m.iteration == 0) dt = std::min(dt, left);
   translated("advance()", [&] {
     if (m.opt.coupling == Coupling::Explicit)
-      m.with([&](auto& c) { m.window(c, dt); });
+      m.window(dt);
     else
       m.implicitAdvance(dt);
   });
@@ -432,7 +436,7 @@ double Participant::maxTimeStepSize() const {
 double Participant::fluidTimeStepSize() const {
   impl_->require(Stage::Initialized, "fluidTimeStepSize()");
   if (impl_->iteration > 0) return impl_->windowDt;
-  return impl_->with([](const auto& c) { return c.fluid().nextDt(); });
+  return impl_->run->nextDt();
 }
 
 bool Participant::isCouplingOngoing() const {
@@ -442,7 +446,7 @@ bool Participant::isCouplingOngoing() const {
 
 double Participant::time() const {
   impl_->require(Stage::Initialized, "time()");
-  return impl_->iteration > 0 ? impl_->windowStart : impl_->now();
+  return impl_->iteration > 0 ? impl_->windowStart : impl_->run->time();
 }
 
 void Participant::writeCheckpoint(const std::string& path) const {
@@ -453,11 +457,11 @@ void Participant::writeCheckpoint(const std::string& path) const {
                 Error::Kind::Order);
   translated("writeCheckpoint()", [&] {
     StateBag bag;
-    m.with([&](const auto& c) { c.checkpoint(bag); });
+    m.run->capture(bag);
     bag.putInts("participant/counts",
-                {static_cast<std::int64_t>(m.nodeCount()), m.dim, m.frameCount, m.iterations});
-    bag.put("participant/clock", {m.nextFrame, m.omega});
-    detail::saveReuse(m.relax, bag, "participant/iqn/");
+                {static_cast<std::int64_t>(m.nodeCount()), m.dim, m.iterations});
+    bag.putReal("participant/aitken_factor", m.fixedPoint.omega);
+    detail::saveReuse(m.fixedPoint.iqn, bag, "participant/iqn/");
     writeStateBag(bag, path);
   });
 }
@@ -470,20 +474,16 @@ void Participant::readCheckpoint(const std::string& path) {
                 Error::Kind::Order);
   translated("readCheckpoint()", [&] {
     const StateBag bag = readStateBag(path);
-    const auto& n = bag.integers("participant/counts", 4);
+    const auto& n = bag.integers("participant/counts", 3);
     if (n[0] != static_cast<std::int64_t>(m.nodeCount()) || n[1] != m.dim)
       throw Error(path + ": a checkpoint of " + std::to_string(n[0]) + " interface nodes in " +
                       std::to_string(n[1]) + "D; this participant has " +
                       std::to_string(m.nodeCount()) + " in " + std::to_string(m.dim) + "D",
                   Error::Kind::Input);
-    m.with([&](auto& c) { c.resume(bag); });
-    m.frameCount = n[2];
-    m.iterations = static_cast<int>(n[3]);
-    const auto& clock = bag.real("participant/clock", 2);
-    m.nextFrame = clock[0];
-    m.omega = clock[1];
-    detail::loadReuse(m.relax, bag, "participant/iqn/");
-    m.with([&](auto& c) { m.setStop(c, m.endTime()); });
+    m.run->resume(bag);
+    m.iterations = static_cast<int>(n[2]);
+    m.fixedPoint.omega = bag.real1("participant/aitken_factor");
+    detail::loadReuse(m.fixedPoint.iqn, bag, "participant/iqn/");
     m.needWrite = m.opt.coupling != Coupling::Explicit;
     m.needRead = false;
   });
@@ -507,11 +507,12 @@ int Participant::iterations() const {
 void Participant::finalize() {
   Impl& m = *impl_;
   if (m.stage == Stage::Finalized) m.require(Stage::Initialized, "finalize()");
-  m.frames.reset();
-  m.c2.reset();
-  m.c3.reset();
+  // The run's end: its last frame and rows, and the summary in the log
+  // (as the command ends a run), unless a window is being iterated.
+  std::unique_ptr<Driver> run = std::move(m.run);
   m.ext = nullptr;
   m.stage = Stage::Finalized;
+  if (run && m.iteration == 0) translated("finalize()", [&] { run->finish(); });
 }
 
 }  // namespace fsi
