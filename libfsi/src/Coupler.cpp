@@ -39,8 +39,10 @@ Coupler<D>::Coupler(const sph::CaseParams& fluid, std::vector<BodySpec> bodies,
   pointById_.assign(P.size(), 0);
   std::size_t first = P.size();
   for (const auto& s : structures_) first -= s->referencePoints().size();
-  for (const auto& s : structures_)
+  for (const auto& s : structures_) {
+    firstId_.push_back(first);
     for (std::size_t j = 0; j < s->referencePoints().size(); ++j) pointById_[first++] = j;
+  }
   sim_ = std::make_unique<sph::Simulation<D>>(fluid, std::move(P));
   loads_.assign(structures_.size(), BodyLoads{});
   exchange_.resize(structures_.size());
@@ -404,29 +406,11 @@ std::vector<std::int64_t> ints(const std::vector<std::size_t>& v) { return {v.be
 
 template <int D>
 void Coupler<D>::checkpoint(StateBag& bag) const {
-  typename sph::Simulation<D>::State f;
-  sim_->saveState(f);
-  const sph::Particles<D>& P = f.particles;
-  for (int d = 0; d < D; ++d) {
-    const std::string k = std::to_string(d);
-    bag.put("fluid/x" + k, P.x[d]);
-    bag.put("fluid/v" + k, P.v[d]);
-    bag.put("fluid/a" + k, P.a[d]);
-    bag.put("fluid/ghost" + k, P.ghost[d]);
-    bag.put("fluid/force_pressure" + k, f.fpress[d]);
-    bag.put("fluid/force_viscous" + k, f.fvisc[d]);
-  }
-  bag.put("fluid/rho", P.rho);
-  bag.put("fluid/drho", P.drho);
-  bag.put("fluid/mass", P.mass);
-  bag.putInts("fluid/kind", {P.kind.begin(), P.kind.end()});
-  bag.putInts("fluid/group", {P.group.begin(), P.group.end()});
-  bag.putInts("fluid/id", P.id);
-  bag.putInts("fluid/counters", {f.steps, static_cast<std::int64_t>(f.lost_fluid),
-                                 static_cast<std::int64_t>(f.lost_boundary),
-                                 static_cast<std::int64_t>(f.penetrations)});
-  bag.put("fluid/clock", {f.t, f.limits.sound, f.limits.force, f.limits.viscous, f.limits.cap,
-                          f.gap, f.closest, f.closest_time});
+  // The fluid's state is libsph's to list (every particle field by name).
+  sph::StateArrays fluid;
+  sim_->saveState(fluid);
+  for (auto& [name, v] : fluid.reals) bag.put("fluid/" + name, std::move(v));
+  for (auto& [name, v] : fluid.ints) bag.putInts("fluid/" + name, std::move(v));
   bag.putInt("coupler/structures", static_cast<std::int64_t>(structures_.size()));
   std::string names;
   for (std::size_t k = 0; k < structures_.size(); ++k) {
@@ -460,65 +444,43 @@ void Coupler<D>::resume(const StateBag& bag) {
   if (bag.int1("coupler/structures") != static_cast<std::int64_t>(structures_.size()) ||
       bag.text("coupler/structure_names") != names)
     throw Error(bag.source + ": its structures are not this case's", Error::Kind::Input);
-  typename sph::Simulation<D>::State f;
-  sph::Particles<D>& P = f.particles;
-  const std::size_t n = bag.real("fluid/rho").size();
-  for (int d = 0; d < D; ++d) {
-    const std::string k = std::to_string(d);
-    P.x[d] = bag.real("fluid/x" + k, n);
-    P.v[d] = bag.real("fluid/v" + k, n);
-    P.a[d] = bag.real("fluid/a" + k, n);
-    P.ghost[d] = bag.real("fluid/ghost" + k, n);
-    // One per particle, or none when no particle is a structure's.
-    const std::size_t nf = bag.real("fluid/force_pressure" + k).empty() ? 0 : n;
-    f.fpress[d] = bag.real("fluid/force_pressure" + k, nf);
-    f.fvisc[d] = bag.real("fluid/force_viscous" + k, nf);
+  sph::StateArrays fluid;
+  for (const auto& [name, v] : bag.reals)
+    if (name.rfind("fluid/", 0) == 0) fluid.reals[name.substr(6)] = v;
+  for (const auto& [name, v] : bag.ints)
+    if (name.rfind("fluid/", 0) == 0) fluid.ints[name.substr(6)] = v;
+  // The structure particles must be this case's structures' (each id one
+  // of its structure's points): placeState() indexes by both.
+  {
+    const auto& kind = bag.integers("fluid/kind");
+    const auto& group = bag.integers("fluid/group", kind.size());
+    const auto& id = bag.integers("fluid/id", kind.size());
+    for (std::size_t i = 0; i < kind.size(); ++i) {
+      if (kind[i] != static_cast<std::int64_t>(sph::Kind::Structure)) {
+        if (id[i] < 0 || static_cast<std::size_t>(id[i]) >= pointById_.size())
+          throw Error(bag.source + ": a particle id out of this case's range", Error::Kind::Input);
+        continue;
+      }
+      const std::int64_t g = group[i];
+      if (g < 0 || static_cast<std::size_t>(g) >= structures_.size())
+        throw Error(bag.source + ": a structure particle of structure " + std::to_string(g) +
+                        "; this case has " + std::to_string(structures_.size()),
+                    Error::Kind::Input);
+      const std::size_t k = static_cast<std::size_t>(g),
+                        n = structures_[k]->referencePoints().size();
+      if (id[i] < static_cast<std::int64_t>(firstId_[k]) ||
+          id[i] >= static_cast<std::int64_t>(firstId_[k] + n))
+        throw Error(bag.source + ": a particle of structure '" + structures_[k]->name() +
+                        "' that is not one of its " + std::to_string(n) +
+                        " points in this case (a changed layers, spacing or mesh?)",
+                    Error::Kind::Input);
+    }
   }
-  P.rho = bag.real("fluid/rho", n);
-  P.drho = bag.real("fluid/drho", n);
-  P.mass = bag.real("fluid/mass", n);
-  for (const auto* field : {"fluid/kind", "fluid/group"}) {
-    const auto& v = bag.integers(field, n);
-    (field[6] == 'k' ? P.kind : P.group).assign(v.begin(), v.end());
+  try {
+    sim_->restoreState(fluid);
+  } catch (const sph::Error& e) {
+    throw Error(bag.source + ": " + e.what(), Error::Kind::Input);
   }
-  P.id = bag.integers("fluid/id", n);
-  for (std::int64_t id : P.id)
-    if (id < 0 || static_cast<std::size_t>(id) >= pointById_.size())
-      throw Error(bag.source + ": a particle id out of this case's range", Error::Kind::Input);
-  const auto& c = bag.integers("fluid/counters", 4);
-  f.steps = c[0];
-  f.lost_fluid = static_cast<std::size_t>(c[1]);
-  f.lost_boundary = static_cast<std::size_t>(c[2]);
-  f.penetrations = static_cast<std::size_t>(c[3]);
-  const auto& t = bag.real("fluid/clock", 8);
-  f.t = t[0];
-  f.limits.sound = t[1];
-  f.limits.force = t[2];
-  f.limits.viscous = t[3];
-  f.limits.cap = t[4];
-  f.gap = t[5];
-  f.closest = t[6];
-  f.closest_time = t[7];
-  // The grid the particles are sorted on: a step ends with them sorted by
-  // cell, so the (stable) sort must leave them in their order.
-  f.grid = sim_->grid();
-  std::vector<std::uint32_t> order;
-  for (int d = 0; d < D; ++d)
-    for (double x : P.x[d])
-      if (!std::isfinite(x))
-        throw Error(bag.source + ": a particle position is not finite", Error::Kind::Input);
-  std::array<double, D> pos{};
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < D; ++d) pos[d] = P.x[d][i];
-    if (f.grid.cellOf(pos) < 0)
-      throw Error(bag.source + ": a particle outside this case's domain", Error::Kind::Input);
-  }
-  if (!f.grid.sort(P.x, order))  // checked above
-    throw Error(bag.source + ": a particle outside this case's domain", Error::Kind::Input);
-  for (std::size_t i = 0; i < order.size(); ++i)
-    if (order[i] != i)
-      throw Error(bag.source + ": its particles are not sorted by cell", Error::Kind::Input);
-  sim_->restoreState(f);
   for (std::size_t k = 0; k < structures_.size(); ++k)
     structures_[k]->restoreState(bag.real("structure/" + std::to_string(k)));
   fixedPoint_->omega = bag.real1("coupler/aitken_factor");

@@ -4,14 +4,31 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
+#include <limits>
 #include <type_traits>
 
 namespace sph::detail {
 
+namespace {
+/// The face of the domain a particle at x passed farthest (0 xmin, 1 xmax,
+/// ... 5 zmax), or 6 when x is not finite.
 template <int D>
-void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s,
-                   std::size_t& lostFluid, std::size_t& lostBoundary, LostParticle& last,
-                   double t) {
+int departureFace(const std::array<double, D>& x, const Box& b) {
+  int face = 6;
+  double most = -std::numeric_limits<double>::infinity();
+  for (int d = 0; d < D; ++d) {
+    if (!std::isfinite(x[d])) return 6;
+    if (b.min[d] - x[d] > most) most = b.min[d] - x[d], face = 2 * d;
+    if (x[d] - b.max[d] > most) most = x[d] - b.max[d], face = 2 * d + 1;
+  }
+  return face;
+}
+}  // namespace
+
+template <int D>
+void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s, const Box& domain,
+                   const std::vector<DomainFace>& outflow, Departures& dep, double t) {
   // Called when the sort has found one outside (sortByCell), so no
   // separate count first.
   const std::size_t n = P.size();
@@ -26,15 +43,31 @@ void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s,
       ++keep;
       continue;
     }
-    if (P.isFluid(i))
-      ++lostFluid;
-    else
-      ++lostBoundary;
-    last = LostParticle{P.id[i], P.kind[i], {}, {}, t};
+    LostParticle gone{P.id[i], P.kind[i], P.group[i], {}, {}, t, departureFace<D>(pos, domain)};
     for (int d = 0; d < D; ++d) {
-      last.x[d] = P.x[d][i];
-      last.v[d] = P.v[d][i];
+      gone.x[d] = P.x[d][i];
+      gone.v[d] = P.v[d][i];
     }
+    if (P.isFluid(i)) {
+      const bool out = gone.face < 6 &&
+                       std::find(outflow.begin(), outflow.end(),
+                                 DomainFace{gone.face / 2, gone.face % 2 == 1}) != outflow.end();
+      if (out) {
+        ++dep.outflow_fluid;
+        ++dep.outflow_by_face[static_cast<std::size_t>(gone.face)];
+        dep.outflow_mass += P.mass[i];
+        continue;
+      }
+      ++dep.lost_fluid;
+      ++dep.lost_by_face[static_cast<std::size_t>(gone.face)];
+    } else {
+      ++dep.lost_boundary;
+      if (P.isStructure(i)) {
+        ++dep.lost_structure;
+        dep.last_structure = gone;
+      }
+    }
+    dep.last_lost = gone;
   }
   if (keep == n) return;
   P.forEachField([&](auto& f) {
@@ -125,10 +158,10 @@ bool sortByCell(Particles<D>& P, CellGrid<D>& grid, OrderingScratch& s) {
   return true;
 }
 
-template void removeOutside<2>(Particles<2>&, const CellGrid<2>&, OrderingScratch&, std::size_t&,
-                               std::size_t&, LostParticle&, double);
-template void removeOutside<3>(Particles<3>&, const CellGrid<3>&, OrderingScratch&, std::size_t&,
-                               std::size_t&, LostParticle&, double);
+template void removeOutside<2>(Particles<2>&, const CellGrid<2>&, OrderingScratch&, const Box&,
+                               const std::vector<DomainFace>&, Departures&, double);
+template void removeOutside<3>(Particles<3>&, const CellGrid<3>&, OrderingScratch&, const Box&,
+                               const std::vector<DomainFace>&, Departures&, double);
 template bool sortByCell<2>(Particles<2>&, CellGrid<2>&, OrderingScratch&);
 template bool sortByCell<3>(Particles<3>&, CellGrid<3>&, OrderingScratch&);
 

@@ -29,12 +29,13 @@ struct OrderingScratch {
 };
 
 /// Removes the particles outside the grid, keeping the others in their
-/// order; adds the removed ones to lostFluid or lostBoundary by kind, and
-/// records the last one removed (at time t) in `last`. A serial pass: the
-/// step calls it only when sortByCell() has found a particle outside.
+/// order, and counts them in `dep` by kind and by the face of `domain`
+/// each left through (fluid through a face of `outflow` is outflow, not
+/// lost), recording the last one lost (at time t). A serial pass: the step
+/// calls it only when sortByCell() has found a particle outside.
 template <int D>
-void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s,
-                   std::size_t& lostFluid, std::size_t& lostBoundary, LostParticle& last, double t);
+void removeOutside(Particles<D>& P, const CellGrid<D>& grid, OrderingScratch& s, const Box& domain,
+                   const std::vector<DomainFace>& outflow, Departures& dep, double t);
 
 /// Sorts every field of the particles by cell (the grid's counting sort;
 /// stable, so equal cells keep their order), except the accelerations,

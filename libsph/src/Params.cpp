@@ -130,6 +130,10 @@ std::string_view paramReason(std::string_view key) {
   return {};
 }
 
+std::string faceName(const DomainFace& f) {
+  return std::string(1, "xyz"[f.axis < 0 || f.axis > 2 ? 0 : f.axis]) + (f.upper ? "max" : "min");
+}
+
 void validate(const CaseParams& p) {
   require(p.dimension == 2 || p.dimension == 3, "case.dimension must be 2 or 3");
   for (const ParamRange& r : paramRanges())
@@ -144,6 +148,17 @@ void validate(const CaseParams& p) {
   for (const auto& w : p.walls) checkBox(w.box, p.dimension, "wall");
   for (const auto& g : p.gates) checkBox(g.box, p.dimension, "gate");
   if (p.domain) checkBox(*p.domain, p.dimension, "domain");
+  if (!p.outflow.empty() && !p.domain)
+    throw Error("domain.outflow: the outflow faces are the domain's; give [domain] min and max");
+  for (std::size_t k = 0; k < p.outflow.size(); ++k) {
+    const DomainFace& face = p.outflow[k];
+    if (face.axis < 0 || face.axis >= p.dimension)
+      throw Error("domain.outflow: face " + std::to_string(k) + " is not a face of a " +
+                  std::to_string(p.dimension) + "D domain");
+    for (std::size_t j = 0; j < k; ++j)
+      if (p.outflow[j] == face)
+        throw Error("domain.outflow: \"" + faceName(face) + "\" is given twice");
+  }
   for (std::size_t k = 0; k < p.probes.size(); ++k) {
     require(!p.probes[k].name.empty(), "probe: every probe needs a name");
     for (std::size_t j = 0; j < k; ++j)

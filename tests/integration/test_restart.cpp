@@ -327,8 +327,9 @@ min = [-0.1, 0.0]
 max = [0.3, 0.4]
 )";
   expectFailure(c, "lost", 5,
-                {"have left the domain at step", "run.max_lost_fraction = 0.01", "the last, id",
-                 "The domain ([domain]) may not hold the flow"});
+                {"have left the domain at step", "(ymin ", "run.max_lost_fraction = 0.01",
+                 "the last, id", "through the domain's ymin face at",
+                 "name that face in [domain] outflow", "the domain may not hold the flow"});
 }
 
 // A dam break with c0 = 1 m/s (half the 2 m/s the flow reaches): the fluid
@@ -402,15 +403,30 @@ TEST(Restart, RealFullDiskOnATmpfs) {
   ASSERT_EQ(runSphfsi({"run", c.string(), "-o", ref.string()}, ref.string() + ".log"), 0);
   const fs::path mnt = outDir("tmpfs_mount");
   fs::create_directories(mnt);
-  const std::string mount = "mount -t tmpfs -o size=560k tmpfs " + mnt.string() + " 2>/dev/null";
-  if (getuid() != 0 || std::system(mount.c_str()) != 0)
-    GTEST_SKIP() << "no tmpfs can be mounted here (needs root); the injected full disk is tested";
+  auto mount = [&](const char* size) {
+    return std::system(("mount -t tmpfs -o size=" + std::string(size) + " tmpfs " + mnt.string() +
+                        " 2>/dev/null")
+                           .c_str()) == 0;
+  };
   struct Unmount {
     fs::path m;
-    ~Unmount() { (void)std::system(("umount " + m.string()).c_str()); }
-  } unmount{mnt};
+    ~Unmount() { (void)std::system(("umount " + m.string() + " 2>/dev/null").c_str()); }
+  };
   const fs::path out = mnt / "run";
   const fs::path log = fs::path(::testing::TempDir()) / "sphfsi_restart_tmpfs.log";
+  // The disk fills at other points of the run for other sizes: in the
+  // middle of a checkpoint's HDF5 file at 580k and 620k, where HDF5's
+  // ending crashed on the file it could not close (exit 139 instead of 8).
+  for (const char* size : {"580k", "620k"}) {
+    if (getuid() != 0 || !mount(size))
+      GTEST_SKIP() << "no tmpfs can be mounted here (needs root); the injected full disk is tested";
+    const Unmount once{mnt};
+    EXPECT_EQ(runSphfsi({"run", c.string(), "-o", out.string(), "--checkpoint-every", "100"}, log),
+              8)
+        << size << ": " << slurp(log);
+  }
+  ASSERT_TRUE(mount("560k"));
+  const Unmount unmount{mnt};
   EXPECT_EQ(runSphfsi({"run", c.string(), "-o", out.string(), "--checkpoint-every", "100"}, log), 8)
       << slurp(log);
   EXPECT_NE(slurp(log).find("cannot write"), std::string::npos) << slurp(log);

@@ -191,6 +191,7 @@ class Coupler {
   std::vector<InterfaceLoads> exchange_;  ///< per structure, the fluid's forces on its points
   std::vector<InterfaceState> state_;     ///< per structure, its points' kinematics
   std::vector<std::size_t> pointById_;    ///< interface point of each structure particle, by id
+  std::vector<std::size_t> firstId_;      ///< per structure, the id of its first particle
   std::vector<int> subcycles_;
   std::size_t solidCount_ = 0;
   double couplingSeconds_ = 0.0;

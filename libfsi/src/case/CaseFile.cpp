@@ -206,6 +206,23 @@ void Reader::readDomain(const Table& top, sph::CaseParams& p) const {
   if (t.tbl == nullptr) return;
   checkKeys(t);
   p.domain = box(t);
+  const std::vector<std::string> faces = strings(t, "outflow");
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    const toml::node& at = *t.get("outflow")->as_array()->get(k);
+    std::optional<sph::DomainFace> face;
+    for (int d = 0; d < dim_; ++d)
+      for (bool upper : {false, true})
+        if (sph::faceName({d, upper}) == faces[k]) face = sph::DomainFace{d, upper};
+    if (!face)
+      failKey(
+          at, t.keyOf("outflow"),
+          fmt::format("\"{}\" is not a face of the {}D domain ({})", escaped(faces[k]), dim_,
+                      dim_ == 2 ? "\"xmin\", \"xmax\", \"ymin\", \"ymax\""
+                                : "\"xmin\", \"xmax\", \"ymin\", \"ymax\", \"zmin\", \"zmax\""));
+    if (std::find(p.outflow.begin(), p.outflow.end(), *face) != p.outflow.end())
+      failKey(at, t.keyOf("outflow"), fmt::format("\"{}\" is given twice", faces[k]));
+    p.outflow.push_back(*face);
+  }
 }
 
 void Reader::readOutput(const Table& top, sph::OutputParams& o) const {

@@ -284,9 +284,20 @@ run counts its particles in `lost_boundary` of `diagnostics.csv`).)"});
                     true,
                     "`dimension`"},
                    {"max", T::Vector, "", "m", "upper corner", kAny, {}, true, "`dimension`"},
+                   {"outflow", T::Strings, "[]", "",
+                    "faces of the domain where fluid may leave (`\"xmin\"`, `\"xmax\"`, "
+                    "`\"ymin\"`, `\"ymax\"`, `\"zmin\"`, `\"zmax\"`): an open end of a "
+                    "channel, the downstream end of a floor the water runs off. Fluid leaving "
+                    "through them is outflow (`outflow_fluid` of `diagnostics.csv`, the summary), "
+                    "not lost, and not held against `run.max_lost_fraction`"},
                },
                R"(Default: the bounding box of all particles grown by 2h on every side, and
-by its own height upward (room for splashes).)"});
+by its own height upward (room for splashes). Fluid leaving the domain
+elsewhere than through an `outflow` face is lost: counted, and a run stops
+when more than `run.max_lost_fraction` of it is lost (the message names the
+face it left through and the wall nearest to where it left). A body's or
+solid's interface particle leaving the domain stops the run: the domain
+must hold the structure's motion.)"});
   s.push_back(
       {"output",
        false,

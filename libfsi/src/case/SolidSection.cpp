@@ -29,26 +29,11 @@ class SolidReader : TomlReader {
   }
 
  private:
-  std::vector<std::string> strings(const Table& t, std::string_view key) const;
   fsi::SolidMesh mesh(const Table& t) const;
   /// A group named at key `key` (entry `index` of an array) must exist.
   void checkGroup(const Table& t, std::string_view key, const toml::node& at, const std::string& g,
                   const fsi::SolidMesh& m) const;
 };
-
-std::vector<std::string> SolidReader::strings(const Table& t, std::string_view key) const {
-  std::vector<std::string> out;
-  const toml::node* n = t.get(key);
-  if (n == nullptr) return out;
-  const auto* arr = n->as_array();
-  if (arr == nullptr) wrongType(*n, t.keyOf(key), "an array of strings");
-  for (const toml::node& e : *arr) {
-    const auto* s = e.as_string();
-    if (s == nullptr) wrongType(e, t.keyOf(key), "a string");
-    out.push_back(s->get());
-  }
-  return out;
-}
 
 void SolidReader::checkGroup(const Table& t, std::string_view key, const toml::node& at,
                              const std::string& g, const fsi::SolidMesh& m) const {

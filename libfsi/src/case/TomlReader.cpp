@@ -393,4 +393,18 @@ sph::Box TomlReader::box(const Table& t) const {
   return b;
 }
 
+std::vector<std::string> TomlReader::strings(const Table& t, std::string_view key) const {
+  std::vector<std::string> out;
+  const toml::node* n = t.get(key);
+  if (n == nullptr) return out;
+  const auto* arr = n->as_array();
+  if (arr == nullptr) wrongType(*n, t.keyOf(key), "an array of strings");
+  for (const toml::node& e : *arr) {
+    const auto* s = e.as_string();
+    if (s == nullptr) wrongType(e, t.keyOf(key), "a string");
+    out.push_back(s->get());
+  }
+  return out;
+}
+
 }  // namespace fsi

@@ -86,6 +86,8 @@ class TomlReader {
     return boolean(t, key).value_or(spec(t, key).dflt == "true");
   }
   std::optional<std::string> string(const Table& t, std::string_view key) const;
+  /// An array of strings (empty when the key is absent).
+  std::vector<std::string> strings(const Table& t, std::string_view key) const;
   /// Key `name` of t: required (`meaning` completes the message), made of
   /// [A-Za-z0-9_], and none of `taken` (else "duplicate <what> \"NAME\"<note>").
   std::string uniqueName(const Table& t, std::string_view meaning,

@@ -6,6 +6,18 @@
 
 namespace fsi {
 
+namespace {
+// HDF5 1.10 keeps a file whose H5Fclose failed (a full disk) in its table
+// of open objects, and crashes closing it again when the library ends
+// (H5F__close_cb): at exit, or, parallel HDF5, in the callback it hangs on
+// MPI_COMM_SELF when it starts after MPI (PETSc's MPI_Finalize runs it).
+// So HDF5 starts here, at load time, before MPI, with its atexit handler
+// off: it never ends, and a file a full disk broke is never touched
+// again. Nothing needs the ending: the writers flush after every row and
+// a checkpoint is whole or absent.
+const bool kHdf5Started = (H5dont_atexit(), H5open(), true);
+}  // namespace
+
 struct LoadsH5::Impl {
   std::string path;
   hid_t file = -1, dset = -1;

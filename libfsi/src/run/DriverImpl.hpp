@@ -68,6 +68,10 @@ class DriverD final : public DriverBase {
   void reportSetup() const;
   void reportProgress(Clock::time_point now);
   void reportSummary(double wall) const;
+  /// " (xmax 120, ymin 3)": the fluid lost so far by the face it left through.
+  std::string lostFaces() const;
+  /// Where a particle left: its face, and the wall or gate nearest to it.
+  std::string departedWhere(const sph::LostParticle& p) const;
   // RunChecks.cpp: the checks of a finished step (before its outputs); the
   // first failure found stops the run through fail().
   void check();

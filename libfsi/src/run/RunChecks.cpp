@@ -36,6 +36,38 @@ std::string vec(const std::array<double, N>& x, int n = static_cast<int>(N)) {
 }  // namespace
 
 template <int D>
+std::string DriverD<D>::departedWhere(const sph::LostParticle& p) const {
+  if (p.face >= 6) return fmt::format("from {} m (its position was not finite)", vec(p.x, D));
+  // The wall whose surface is nearest to where it left.
+  const sph::CaseParams& c = case_.fluid;
+  double best = std::numeric_limits<double>::infinity();
+  std::string near;
+  for (std::size_t k = 0; k < c.walls.size(); ++k) {
+    const sph::Box& b = c.walls[k].box;
+    double out = 0.0, in = std::numeric_limits<double>::infinity();
+    for (int d = 0; d < D; ++d) {
+      const double e = std::max(b.min[d] - p.x[d], p.x[d] - b.max[d]);
+      if (e > 0.0) out += e * e;
+      in = std::min(in, -e);
+    }
+    const double dist = out > 0.0 ? std::sqrt(out) : in;
+    if (dist < best) {
+      best = dist;
+      std::string lo, hi;
+      for (int d = 0; d < D; ++d) {
+        lo += fmt::format("{}{:g}", d ? ", " : "", b.min[d]);
+        hi += fmt::format("{}{:g}", d ? ", " : "", b.max[d]);
+      }
+      near = fmt::format("; the nearest wall is wall[{}] ({}, [{}] to [{}]), {:.3g} m from there",
+                         k, c.walls[k].shape == sph::WallSpec::Shape::Tank ? "a tank" : "a block",
+                         lo, hi, dist);
+    }
+  }
+  return fmt::format("through the domain's {} face at {} m{}", sph::departureFaceName(p.face),
+                     vec(p.x, D), near);
+}
+
+template <int D>
 std::string DriverD<D>::cause(double vmax) const {
   const double c0 = sim().eos().c0();
   if (vmax > 0.1 * c0)
@@ -146,16 +178,31 @@ void DriverD<D>::check() {
            fmt::format("a value is not finite {}: structure '{}' (its loads or motion); {}", where,
                        coupler_.structure(k).name(), cause(maxSpeed)));
   }
+  const sph::Departures& dep = s.departures();
+  if (dep.lost_structure > 0) {
+    // Never a silent removal: the structure would lose a piece of its
+    // surface, and its loads with it.
+    const sph::LostParticle& p = dep.last_structure;
+    const std::size_t k = static_cast<std::size_t>(p.group);
+    fail(kLostExit,
+         fmt::format("an interface particle of '{}' (id {}) left the domain {} {}, velocity {} "
+                     "m/s. The structure's motion must stay inside [domain]: enlarge it (the "
+                     "structure would otherwise lose part of its wetted surface and its loads)",
+                     k < coupler_.structureCount() ? coupler_.structure(k).name() : "?", p.id,
+                     where, departedWhere(p), vec(p.v, D)));
+  }
   const double lostFraction =
       static_cast<double>(s.lostFluid()) / static_cast<double>(std::max<std::int64_t>(fluid0_, 1));
   if (lostFraction > run.max_lost_fraction)
     fail(kLostExit,
-         fmt::format("{} fluid particles ({:.3g} % of {}) have left the domain {}, more than "
-                     "run.max_lost_fraction = {:g}; the last, id {}, left at {} m with velocity "
-                     "{} m/s at t = {:.6g} s. The domain ([domain]) may not hold the flow, or "
-                     "the flow blew up; {}",
-                     s.lostFluid(), 100.0 * lostFraction, fluid0_, where, run.max_lost_fraction,
-                     lost.id, vec(lost.x), vec(lost.v), lost.t, cause(maxSpeed)));
+         fmt::format("{} fluid particles ({:.3g} % of {}) have left the domain {}{}, more than "
+                     "run.max_lost_fraction = {:g}; the last, id {}, left {} with velocity {} m/s "
+                     "at t = {:.6g} s. Where the case lets water leave (an open end, the end of a "
+                     "floor), name that face in [domain] outflow; otherwise the domain may not "
+                     "hold the flow, or the flow blew up; {}",
+                     s.lostFluid(), 100.0 * lostFraction, fluid0_, where, lostFaces(),
+                     run.max_lost_fraction, lost.id, departedWhere(lost), vec(lost.v, D), lost.t,
+                     cause(maxSpeed)));
   const double dt = s.nextDt();
   const sph::DtLimits& L = s.dtLimits();
   if (!(dt >= run.min_dt_ratio * dt0_) && !(s.time() >= endTime())) {
@@ -194,6 +241,8 @@ void DriverD<D>::check() {
 }
 
 // The members defined here (the class itself is instantiated in Driver.cpp).
+template std::string DriverD<2>::departedWhere(const sph::LostParticle&) const;
+template std::string DriverD<3>::departedWhere(const sph::LostParticle&) const;
 template std::string DriverD<2>::cause(double) const;
 template std::string DriverD<3>::cause(double) const;
 template void DriverD<2>::fail(int, const std::string&);

@@ -146,9 +146,10 @@ RunOutputs<D>::RunOutputs(const Coupler<D>& c, const sph::CaseParams& fluid, Nod
     frames_.emplace(dir, fluid.name);
   const std::vector<std::string> names = sph::probeColumns(fluid);
   if (!names.empty()) probes_ = files_.csv(dir / "probes.csv", names);
-  diagnostics_ = files_.csv(dir / "diagnostics.csv",
-                            {"dt", "kinetic_energy", "fluid_mass", "max_speed", "lost_fluid",
-                             "lost_boundary", "boundary_gap", "penetrations"});
+  std::vector<std::string> diag{"dt",         "kinetic_energy", "fluid_mass",   "max_speed",
+                                "lost_fluid", "lost_boundary",  "boundary_gap", "penetrations"};
+  if (!fluid.outflow.empty()) diag.push_back("outflow_fluid");  // a case with outflow faces
+  diagnostics_ = files_.csv(dir / "diagnostics.csv", diag);
   openBodies(dir);
   openSolids(dir);
   nodal_.open(dir, files_);
@@ -249,10 +250,16 @@ void RunOutputs<D>::sample() {
   const sph::Simulation<D>& sim = c_.fluid();
   if (probes_) probes_->row(sim.time(), sph::evaluateProbes(sim));
   const auto dg = sim.diagnostics();
-  diagnostics_->row(sim.time(),
-                    {sim.nextDt(), dg.kinetic_energy, dg.fluid_mass, dg.max_speed,
-                     static_cast<double>(sim.lostFluid()), static_cast<double>(dg.lost_boundary),
-                     dg.boundary_gap, static_cast<double>(dg.penetrations)});
+  std::vector<double> row{sim.nextDt(),
+                          dg.kinetic_energy,
+                          dg.fluid_mass,
+                          dg.max_speed,
+                          static_cast<double>(sim.lostFluid()),
+                          static_cast<double>(dg.lost_boundary),
+                          dg.boundary_gap,
+                          static_cast<double>(dg.penetrations)};
+  if (!fluid_.outflow.empty()) row.push_back(static_cast<double>(dg.outflow_fluid));
+  diagnostics_->row(sim.time(), row);
 }
 
 // The solids' frames beside the particles', listed in the .pvd as part 1 + k.

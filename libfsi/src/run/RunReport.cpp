@@ -94,7 +94,11 @@ void reportFluid(const sph::Simulation<D>& sim, RunObserver& out) {
     lo += fmt::format("{}{:g}", d ? ", " : "", dom.min[d]);
     hi += fmt::format("{}{:g}", d ? ", " : "", dom.max[d]);
   }
-  out.line(fmt::format("domain    [{}] .. [{}] m; particles leaving it are removed", lo, hi));
+  std::string open;
+  for (const sph::DomainFace& f : p.outflow) open += (open.empty() ? "" : ", ") + sph::faceName(f);
+  out.line(fmt::format(
+      "domain    [{}] .. [{}] m; particles leaving it are removed{}", lo, hi,
+      open.empty() ? std::string() : "; fluid may leave through " + open + " (outflow)"));
   out.line(fmt::format("threads   {}", omp_get_max_threads()));
 }
 
@@ -180,6 +184,7 @@ void DriverD<D>::reportProgress(Clock::time_point now) {
   intervalIterations_ = intervalSteps_ = 0;
   if (dg.lost_fluid)
     notes += fmt::format("  ({} fluid particles lost through the domain)", dg.lost_fluid);
+  if (dg.outflow_fluid) notes += fmt::format("  ({} out through the outflow)", dg.outflow_fluid);
   if (dg.penetrations)
     notes += fmt::format("  (penetration in {} steps, nearest {:.2f} dp at t = {:.4f} s)",
                          dg.penetrations, dg.closest_gap / case_.fluid.numerics.spacing,
@@ -215,8 +220,23 @@ void DriverD<D>::reportSummary(double wall) const {
         static_cast<double>(iterationSum_) /
             static_cast<double>(std::max<std::int64_t>(s.steps(), 1)),
         iterationMax_, unconverged_, s.steps()));
-  say(fmt::format("fluid     mass {:.9g} kg (change {:.3g}), {} particles lost through the domain",
-                  dg.fluid_mass, dg.fluid_mass - mass0_, dg.lost_fluid));
+  say(fmt::format(
+      "fluid     mass {:.9g} kg (change {:.3g}), {} particles lost through the domain{}",
+      dg.fluid_mass, dg.fluid_mass - mass0_, dg.lost_fluid, lostFaces()));
+  if (!case_.fluid.outflow.empty()) {
+    const sph::Departures& dep = s.departures();
+    std::string faces;
+    for (const sph::DomainFace& f : case_.fluid.outflow)
+      faces += fmt::format("{}{} {}", faces.empty() ? "" : ", ", sph::faceName(f),
+                           dep.outflow_by_face[static_cast<std::size_t>(2 * f.axis + f.upper)]);
+    say(
+        fmt::format("outflow   {} fluid particles ({:.6g} kg{}, {:.3g} % of the fluid) left "
+                    "through the outflow faces ({})",
+                    dep.outflow_fluid, dep.outflow_mass, D == 2 ? "/m" : "",
+                    100.0 * static_cast<double>(dep.outflow_fluid) /
+                        static_cast<double>(std::max<std::int64_t>(fluid0_, 1)),
+                    faces));
+  }
   if (dg.lost_boundary)
     say(fmt::format(
         "boundary  {} wall, gate or structure particles left the domain and were removed",
@@ -236,6 +256,19 @@ void DriverD<D>::reportSummary(double wall) const {
                     out_->hasProbes() ? ", probes.csv" : ""));
 }
 
+template <int D>
+std::string DriverD<D>::lostFaces() const {
+  const sph::Departures& dep = sim().departures();
+  std::string by;
+  for (int f = 0; f < 7; ++f)
+    if (dep.lost_by_face[static_cast<std::size_t>(f)] > 0)
+      by += fmt::format("{}{} {}", by.empty() ? "" : ", ", sph::departureFaceName(f),
+                        dep.lost_by_face[static_cast<std::size_t>(f)]);
+  return by.empty() ? std::string() : " (" + by + ")";
+}
+
+template std::string DriverD<2>::lostFaces() const;
+template std::string DriverD<3>::lostFaces() const;
 template void DriverD<2>::reportSetup() const;
 template void DriverD<3>::reportSetup() const;
 template void DriverD<2>::reportProgress(Clock::time_point);

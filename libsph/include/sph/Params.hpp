@@ -106,6 +106,15 @@ struct ProbeSpec {
   double radius = 0.0;
 };
 
+/// A face of the domain box: its axis (0 = x, 1 = y, 2 = z) and side.
+struct DomainFace {
+  int axis = 0;
+  bool upper = false;  ///< the max face (false: the min face)
+  bool operator==(const DomainFace&) const = default;
+};
+/// "xmin", "xmax", "ymin", ... "zmax".
+std::string faceName(const DomainFace& f);
+
 struct OutputParams {
   double frame_interval = 0.0;  ///< [s]; 0 = only first and last frame
   double probe_interval = 0.0;  ///< [s]; 0 = every step
@@ -125,6 +134,10 @@ struct CaseParams {
   std::vector<GateSpec> gates;
   std::optional<Box>
       domain;  ///< particles leaving it are removed; default: bounding box with margin
+  /// Faces of the domain where fluid may leave (an open end, a weir): fluid
+  /// leaving through them is counted as outflow, not lost, and is not
+  /// guarded against. Requires `domain`.
+  std::vector<DomainFace> outflow;
   std::vector<ProbeSpec> probes;
   OutputParams output;
 

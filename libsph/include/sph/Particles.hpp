@@ -62,21 +62,40 @@ struct Particles {
     return kind[i] == static_cast<std::int32_t>(Kind::Structure);
   }
 
+  /// Applies f(name, field) to every field, by its name ("x0", "v1",
+  /// "rho", "id", ...): the one list of the fields, which forEachField()
+  /// (permutation, compaction, sizing) and the state's save and restore
+  /// (Simulation::saveState) take, so that a new field is moved and saved
+  /// with the others.
+  template <class F>
+  void forEachNamedField(F&& f) {
+    static constexpr const char* kX[3] = {"x0", "x1", "x2"};
+    static constexpr const char* kV[3] = {"v0", "v1", "v2"};
+    static constexpr const char* kA[3] = {"a0", "a1", "a2"};
+    static constexpr const char* kG[3] = {"ghost0", "ghost1", "ghost2"};
+    for (int d = 0; d < D; ++d) {
+      f(kX[d], x[d]);
+      f(kV[d], v[d]);
+      f(kA[d], a[d]);
+      f(kG[d], ghost[d]);
+    }
+    f("rho", rho);
+    f("drho", drho);
+    f("mass", mass);
+    f("kind", kind);
+    f("group", group);
+    f("id", id);
+  }
+  template <class F>
+  void forEachNamedField(F&& f) const {
+    const_cast<Particles*>(this)->forEachNamedField(
+        [&f](const char* name, const auto& field) { f(name, field); });
+  }
+
   /// Applies f(field) to every field (for permutation, compaction, sizing).
   template <class F>
   void forEachField(F&& f) {
-    for (int d = 0; d < D; ++d) {
-      f(x[d]);
-      f(v[d]);
-      f(a[d]);
-      f(ghost[d]);
-    }
-    f(rho);
-    f(drho);
-    f(mass);
-    f(kind);
-    f(group);
-    f(id);
+    forEachNamedField([&f](const char*, auto& field) { f(field); });
   }
 
   /// Bytes held by the particle arrays.

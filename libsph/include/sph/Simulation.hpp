@@ -3,11 +3,13 @@
 /// The weakly compressible SPH solver of the LS-DYNA fluid formulation.
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <memory>
 #include <sph/Eos.hpp>
 #include <sph/NeighborGrid.hpp>
 #include <sph/Params.hpp>
 #include <sph/Particles.hpp>
+#include <string>
 #include <vector>
 
 namespace sph {
@@ -27,8 +29,40 @@ struct DtLimits {
 struct LostParticle {
   std::int64_t id = -1;
   std::int32_t kind = 0;           ///< sph::Kind as integer
+  std::int32_t group = -1;         ///< its gate or structure (Particles::group)
   std::array<double, 3> x{}, v{};  ///< where it was and its velocity (may be NaN)
   double t = 0.0;                  ///< [s]
+  /// The face it left through: 0 xmin, 1 xmax, 2 ymin, 3 ymax, 4 zmin,
+  /// 5 zmax (the one it passed farthest), 6 none (its position was not
+  /// finite).
+  int face = 6;
+};
+
+/// Where the particles that left the domain went. Fluid through an outflow
+/// face (CaseParams::outflow) is outflow; fluid leaving elsewhere is lost.
+struct Departures {
+  std::size_t lost_fluid = 0;
+  std::size_t outflow_fluid = 0;
+  double outflow_mass = 0.0;  ///< [kg; kg/m in 2D]
+  /// Wall, gate and structure particles (a gate lifted out of the domain);
+  /// lost_structure of them a body's or solid's interface particles.
+  std::size_t lost_boundary = 0;
+  std::size_t lost_structure = 0;
+  std::array<std::size_t, 7> lost_by_face{};     ///< fluid lost, per LostParticle::face
+  std::array<std::size_t, 6> outflow_by_face{};  ///< fluid out, per face
+  LostParticle last_lost;                        ///< the last particle lost (not outflow)
+  LostParticle last_structure;                   ///< the last structure particle removed
+};
+
+/// The name of LostParticle::face ("xmax"; "a non-finite position").
+const char* departureFaceName(int face);
+
+/// A simulation's state as named arrays: every particle field by its name
+/// (Particles::forEachNamedField), the counters and the clocks. A
+/// checkpoint holds them (libfsi writes them under "fluid/").
+struct StateArrays {
+  std::map<std::string, std::vector<double>> reals;
+  std::map<std::string, std::vector<std::int64_t>> ints;
 };
 
 /// Global sums for checks and progress.
@@ -37,7 +71,10 @@ struct Diagnostics {
   double fluid_mass = 0.0;
   double kinetic_energy = 0.0;  ///< of the fluid [J] (per metre in 2D)
   double max_speed = 0.0;       ///< of the fluid [m/s]
-  std::size_t lost_fluid = 0;   ///< fluid particles removed for leaving the domain
+  std::size_t lost_fluid = 0;   ///< fluid particles removed for leaving the domain (not outflow)
+  /// Fluid particles that left through an outflow face, and their mass.
+  std::size_t outflow_fluid = 0;
+  double outflow_mass = 0.0;
   /// Wall, gate and structure particles removed for leaving the domain (a
   /// gate lifted out of it, a body carried out of it).
   std::size_t lost_boundary = 0;
@@ -162,10 +199,13 @@ class Simulation {
   double h() const { return h_; }
   const Box& domain() const { return domain_; }
   Diagnostics diagnostics() const;
-  /// Fluid particles removed for leaving the domain so far, and the last
-  /// particle removed (cheap, unlike diagnostics()).
-  std::size_t lostFluid() const { return lost_fluid_; }
-  const LostParticle& lastLost() const { return lastLost_; }
+  /// Fluid particles lost (removed for leaving the domain elsewhere than
+  /// through an outflow face) so far, and the last particle lost (cheap,
+  /// unlike diagnostics()).
+  std::size_t lostFluid() const { return dep_.lost_fluid; }
+  const LostParticle& lastLost() const { return dep_.last_lost; }
+  /// Every particle removed so far, by where it went.
+  const Departures& departures() const { return dep_; }
   /// Bytes held by particles, grid and per-thread buffers.
   std::size_t bytes() const;
   /// The phases' wall times since construction.
@@ -185,13 +225,22 @@ class Simulation {
     double t = 0.0;
     std::int64_t steps = 0;
     DtLimits limits;
-    std::size_t lost_fluid = 0, lost_boundary = 0, penetrations = 0;
+    Departures departures;
+    std::size_t penetrations = 0;
     double gap = 0.0, closest = 0.0, closest_time = 0.0;
     std::array<std::vector<double>, D> fpress, fvisc;
   };
   /// Between steps only (throws sph::Error within one).
   void saveState(State& s) const;
   void restoreState(const State& s);
+  /// The same as named arrays (a checkpoint): every particle field, the
+  /// counters, the clocks and the structure forces. restoreState() of
+  /// arrays checks each entry's presence and length, the particles' kinds,
+  /// groups and ids, and that their positions are finite, inside the domain
+  /// and sorted by cell (as a step leaves them); it throws sph::Error naming
+  /// what is wrong, changing nothing. The neighbour grid is rebuilt.
+  void saveState(StateArrays& out) const;
+  void restoreState(const StateArrays& in);
 
   /// Fluid forces on the structure particles (kind Structure) from the last
   /// rate evaluation, indexed like particles() and zero for the others
@@ -234,8 +283,7 @@ class Simulation {
   double t_ = 0.0;
   std::int64_t nsteps_ = 0;
   DtLimits limits_;
-  std::size_t lost_fluid_ = 0, lost_boundary_ = 0;
-  LostParticle lastLost_;
+  Departures dep_;
   double gap_ = 0.0;  // nearest fluid-boundary pair of the last evaluation
   std::size_t penetrations_ = 0;
   double closest_ = std::numeric_limits<double>::infinity(), closestTime_ = 0.0;
