@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fsi/Case.hpp>
 #include <fsi/Coupler.hpp>
@@ -160,6 +161,92 @@ TEST(Driver, OutflowFacesAreCheckedWhereTheyAreGiven) {
   EXPECT_NE(a.find("\"zmax\" is not a face of the 2D domain"), std::string::npos) << a;
   const std::string b = message("outflow = [\"xmax\", \"xmax\"]");
   EXPECT_NE(b.find("\"xmax\" is given twice"), std::string::npos) << b;
+}
+
+/// A fixed box in a tank of still water, its particles in `layers` layers.
+std::string boxInWater(int layers) {
+  return R"([case]
+name = "box"
+dimension = 2
+[fluid]
+max_velocity = 2.0
+[numerics]
+spacing = 0.01
+end_time = 0.01
+[[fluid_block]]
+min = [0.0, 0.0]
+max = [0.3, 0.2]
+[[wall]]
+shape = "tank"
+min = [0.0, 0.0]
+max = [0.3, 0.3]
+[[body]]
+name = "box"
+shape = "box"
+min = [0.1, 0.05]
+max = [0.2, 0.1]
+density = 500.0
+fixed = ["x", "y", "rz"]
+layers = )" +
+         std::to_string(layers) + "\n";
+}
+
+/// The message of the fsi::Error (kind Input) resuming `bag` into a coupler
+/// of case `c` throws; "" when it does not throw.
+std::string resumeError(const fsi::Case& c, const fsi::StateBag& bag) {
+  fsi::Coupler<2> into(c.fluid, c.bodies, c.solids);
+  try {
+    into.resume(bag);
+  } catch (const fsi::Error& e) {
+    EXPECT_EQ(e.kind(), fsi::Error::Kind::Input) << e.what();
+    return e.what();
+  }
+  return "";
+}
+
+// A checkpoint is not trusted: the structure particles' structure and point
+// are checked before anything indexes by them (a corrupt file, or a restart
+// with a changed case), and so is the fluid's state (libsph's own checks).
+TEST(Driver, ResumeChecksTheCheckpointBeforeIndexingByIt) {
+  const fsi::Case c = fsi::parseFullCase(boxInWater(3), "box.toml");
+  fsi::StateBag bag;
+  {
+    fsi::Coupler<2> from(c.fluid, c.bodies, c.solids);
+    from.step();
+    from.checkpoint(bag);
+  }
+  bag.source = "ck.h5";
+  EXPECT_EQ(resumeError(c, bag), "");  // the checkpoint itself resumes
+  const auto& kind = bag.ints.at("fluid/kind");
+  const std::size_t s =
+      static_cast<std::size_t>(std::find(kind.begin(), kind.end(), 2) - kind.begin());
+  ASSERT_LT(s, kind.size());
+  {
+    fsi::StateBag bad = bag;  // a structure particle of a structure the case lacks
+    bad.ints["fluid/group"][s] = 7;
+    EXPECT_NE(resumeError(c, bad).find("ck.h5: a structure particle of structure 7"),
+              std::string::npos);
+  }
+  {
+    fsi::StateBag bad = bag;  // an id beyond the case's particles
+    bad.ints["fluid/id"][s] = 1 << 30;
+    EXPECT_NE(resumeError(c, bad).find("not one of its"), std::string::npos);
+  }
+  {
+    fsi::StateBag bad = bag;  // a kind no particle has
+    bad.ints["fluid/kind"][0] = 9;
+    EXPECT_NE(resumeError(c, bad).find("has kind 9"), std::string::npos);
+  }
+  {
+    fsi::StateBag bad = bag;  // a field cut short
+    bad.reals["fluid/rho"].pop_back();
+    EXPECT_NE(resumeError(c, bad).find("ck.h5"), std::string::npos);
+  }
+  // restart --case with the body's layers changed: its particles are
+  // others (fewer), and the checkpoint's are not its points.
+  const fsi::Case thinner = fsi::parseFullCase(boxInWater(2), "box.toml");
+  EXPECT_NE(resumeError(thinner, bag).find("a changed layers, spacing or mesh?"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -149,6 +149,27 @@ TEST(ExternalStructure, ParticlesOfABoxAreTheRigidBodys) {
   }
 }
 
+// A saved state goes back as it was; one of another layout (another mesh's,
+// a damaged checkpoint's) is refused before anything is taken from it.
+TEST(ExternalStructure, RestoreChecksTheSavedLayout) {
+  fsi::ExternalStructure s("plate", rectangle(0.15, 0.06, 0.25, 0.12), 0.005, 3);
+  s.endDisplacement()[2] = {1e-3, -2e-3, 0.0};
+  s.beginWindow(1e-4);
+  s.endWindow();
+  const fsi::Structure::State saved = s.saveState();
+  fsi::ExternalStructure t("plate", rectangle(0.15, 0.06, 0.25, 0.12), 0.005, 3);
+  t.restoreState(saved);
+  EXPECT_EQ(t.saveState(), saved);
+  for (auto broken : {fsi::Structure::State(saved.begin(), saved.end() - 1),
+                      fsi::Structure::State(3, 0.0), fsi::Structure::State{}}) {
+    EXPECT_THROW(t.restoreState(broken), fsi::Error);
+  }
+  fsi::Structure::State lying = saved;
+  lying[6] = 1e12;  // "that many mean forces follow"
+  EXPECT_THROW(t.restoreState(lying), fsi::Error);
+  EXPECT_EQ(t.saveState(), saved);  // nothing changed by the refusals
+}
+
 // A window of the external structure: the nodes move linearly in time from
 // the state at its start to the one written for its end, and the loads of
 // its fluid steps average by their dt (impulse kept); a one-step window
