@@ -40,8 +40,6 @@ fsi::Case validated(fsi::Case c, const std::string& path) {
   return c;
 }
 
-fsi::Case load(const std::string& path) { return validated(fsi::loadFullCase(path), path); }
-
 /// Prints the message of the exception being handled (`where`: the case
 /// file or checkpoint it concerns) and returns the exit code.
 int failed(const std::string& where) {
@@ -103,6 +101,18 @@ int main(int argc, char** argv) {
                   "write a checkpoint every SECONDS of wall time (0: not by time; default: the "
                   "case's run.checkpoint_seconds)")
       ->check(CLI::NonNegativeNumber);
+
+  double spacing = 0.0, endTime = 0.0;
+  run->add_option("--spacing", spacing,
+                  "run the case at this particle spacing dp [m] instead of its numerics.spacing")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--end-time", endTime,
+                  "run the case to this time [s] instead of its numerics.end_time")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--max-steps", runOpt.run.max_steps,
+                  "stop after this many steps, writing the end state as at the end time (a smoke "
+                  "test of a case)")
+      ->check(CLI::PositiveNumber);
 
   std::string checkpointPath, restartCase;
   auto* restart =
@@ -207,14 +217,26 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    const fsi::Case c = load(casePath);
+    fsi::Case c = fsi::loadFullCase(casePath);
+    if (spacing > 0.0) c.fluid.numerics.spacing = spacing;
+    if (endTime > 0.0) c.fluid.numerics.end_time = endTime;
+    c = validated(std::move(c), casePath);
     const sph::CaseParams& params = c.fluid;
     if (*check) {
+      // The whole set-up as run makes it (particles, structures, load
+      // meshes), reported; nothing is written.
+      struct Printer final : fsi::RunObserver {
+        void line(const std::string& text) override { fmt::print("{}\n", text); }
+      } printer;
+      const fsi::Driver setUp(c, fsi::RunOptions{}, &printer);
+      setUp.report();
       fmt::print(
           "{}: ok ({}D case '{}', {} fluid block(s), {} wall(s), {} gate(s), {} body(ies), {} "
-          "probe(s))\n",
+          "solid(s), {} load mesh(es), {} probe(s){})\n",
           casePath, params.dimension, params.name, params.fluid_blocks.size(), params.walls.size(),
-          params.gates.size(), c.bodies.size(), params.probes.size());
+          params.gates.size(), c.bodies.size(), c.solids.size(), c.load_meshes.size(),
+          params.probes.size(),
+          c.warnings.empty() ? std::string() : fmt::format("; {} warning(s)", c.warnings.size()));
       return 0;
     }
     if (*run) {

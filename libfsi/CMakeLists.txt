@@ -19,6 +19,7 @@ set(FSI_SOURCES
   src/external/ExternalStructure.cpp
   src/loads/StructuralMesh.cpp
   src/loads/NodalLoads.cpp
+  src/Validate.cpp
   src/case/CaseFile.cpp
   src/case/CaseSchema.cpp
   src/case/CaseSchemaDoc.cpp

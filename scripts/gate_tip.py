@@ -34,7 +34,9 @@ def read_csv(path):
 
 
 def reference(name):
-    """(t, displacement) from the first point, as CASES.md §3a computes it."""
+    """(t, displacement) from the first point, as the Chrono plotting script
+    computes it (data/validation/elastic_gate2d/README.md, 'Set-up and
+    parameters')."""
     _, rows = read_csv(os.path.join(DATA, name))
     t0, x0 = rows[0]
     return [r[0] for r in rows], [r[1] - x0 for r in rows]

@@ -220,6 +220,30 @@ sph::Particles<D> particlesWithBodies(const sph::CaseParams& fluid,
   return P;
 }
 
+template <int D>
+std::vector<std::size_t> displacedFluid(const sph::CaseParams& fluid,
+                                        const std::vector<BodySpec>& bodies,
+                                        const std::vector<const Structure*>& structures) {
+  const sph::Particles<D> all = sph::buildParticles<D>(fluid, sph::makeEos(fluid.fluid));
+  std::vector<std::size_t> count(structures.size(), 0);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (!all.isFluid(i)) continue;
+    std::array<double, D> x;
+    Vec3 x3{};
+    for (int d = 0; d < D; ++d) x[d] = x3[d] = all.x[d][i];
+    // As particlesWithBodies: the first body holding it, else the first
+    // other structure covering it.
+    std::size_t k = 0;
+    for (; k < bodies.size(); ++k)
+      if (insideShape<D>(bodies[k], x, 0.0)) break;
+    if (k == bodies.size())
+      for (k = bodies.size(); k < structures.size(); ++k)
+        if (structures[k]->covers(x3)) break;
+    if (k < structures.size()) ++count[k];
+  }
+  return count;
+}
+
 #define SPHFSI_INSTANTIATE(D)                                                           \
   template BodyPoints bodyPoints<D>(const BodySpec&, double);                           \
   template RigidBodyParams rigidBodyParams<D>(const BodySpec&, const sph::CaseParams&); \
@@ -227,7 +251,9 @@ sph::Particles<D> particlesWithBodies(const sph::CaseParams& fluid,
                                                             const sph::CaseParams&);    \
   template sph::Particles<D> particlesWithBodies<D>(                                    \
       const sph::CaseParams&, const std::vector<BodySpec>&,                             \
-      const std::vector<std::unique_ptr<Structure>>&);
+      const std::vector<std::unique_ptr<Structure>>&);                                  \
+  template std::vector<std::size_t> displacedFluid<D>(                                  \
+      const sph::CaseParams&, const std::vector<BodySpec>&, const std::vector<const Structure*>&);
 SPHFSI_INSTANTIATE(2)
 SPHFSI_INSTANTIATE(3)
 #undef SPHFSI_INSTANTIATE

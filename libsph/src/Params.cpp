@@ -130,6 +130,12 @@ std::string_view paramReason(std::string_view key) {
   return {};
 }
 
+void applySetup(CaseParams& p, Setup s) {
+  const bool paper = s == Setup::Paper;
+  p.fluid.q2 = paper ? 1e-12 : 0.02;
+  p.numerics.density_diffusion = paper ? 0.0 : 0.1;
+}
+
 std::string faceName(const DomainFace& f) {
   return std::string(1, "xyz"[f.axis < 0 || f.axis > 2 ? 0 : f.axis]) + (f.upper ? "max" : "min");
 }

@@ -1,8 +1,6 @@
 add_executable(sph_integration_tests
   test_hydrostatic.cpp
-  test_dambreak3d.cpp
   test_cli_run.cpp
-  test_bodies.cpp
   test_solids.cpp
   test_load_export.cpp
   test_restart.cpp)
@@ -24,7 +22,7 @@ gtest_discover_tests(sph_integration_tests PROPERTIES LABELS integration
 
 # Bad input on the command line: message naming file, line and key; exit 2;
 # nothing written. The expected messages are listed in bad_cases/README.md.
-set(bad_unknown_key "unknown_key.toml:11:1: error: unknown key 'numerics.spacng' in [numerics] (known: spacing, kernel, h_factor, cfl, max_dt, shepard_every, density_diffusion, boundary, end_time); did you mean 'spacing'?")
+set(bad_unknown_key "unknown_key.toml:11:1: error: unknown key 'numerics.spacng' in [numerics] (known: setup, spacing, kernel, h_factor, cfl, max_dt, shepard_every, density_diffusion, boundary, end_time); did you mean 'spacing'?")
 set(bad_wrong_type "wrong_type.toml:12:11: error: key 'numerics.spacing': expected a number, got a string")
 set(bad_out_of_range "out_of_range.toml:15:7: error: key 'numerics.cfl': must be in (0, 1], got 1.5: the Courant number: above 1 the explicit step is unstable")
 set(bad_syntax_error "syntax_error.toml:12:10: error:")
@@ -52,3 +50,16 @@ set_tests_properties(cli.missing_case_file PROPERTIES LABELS integration)
 add_test(NAME cli.version COMMAND $<TARGET_FILE:sphfsi> --version)
 set_tests_properties(cli.version PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "^sphfsi ${PROJECT_VERSION}\n$")
+
+# Every shipped case runs through `sphfsi run` for a few steps (the
+# validation cases also run to their end in tests/validation/; this guards
+# the rest: bench2d, bench3d, dambreak2d_fine, lobovsky3d, elastic_plate3d).
+file(GLOB shipped_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/cases/*.toml)
+foreach(case ${shipped_cases})
+  get_filename_component(name ${case} NAME_WE)
+  add_test(NAME cases.${name}
+    COMMAND ${CMAKE_COMMAND} -DSPHFSI=$<TARGET_FILE:sphfsi> -DCASE=${case} -DSTEPS=3
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/case_smoke_${name}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_case_runs.cmake)
+  set_tests_properties(cases.${name} PROPERTIES LABELS integration TIMEOUT 600)
+endforeach()

@@ -32,8 +32,7 @@ inline void applySetup(sph::CaseParams& p) {
     throw std::runtime_error("SPHFSI_SETUP: \"recommended\" or \"paper\", got \"" +
                              std::string(setup) + "\"");
   p.numerics.boundary = sph::BoundaryType::Dynamic;
-  p.fluid.q2 = 0.0;
-  p.numerics.density_diffusion = 0.0;
+  sph::applySetup(p, sph::Setup::Paper);
 }
 
 /// A case shipped in data/cases/, read and validated as the application

@@ -42,11 +42,12 @@ TEST(CaseFile, UnknownTopLevelKey) {
 
 TEST(CaseFile, UnknownNestedKey) {
   const std::string text = replaced(kMinimal2D, "end_time = 1.0", "end_time = 1.0\nspacng = 0.01");
-  EXPECT_CONTAINS(errorOf(text),
-                  at(text, "spacng") +
-                      "1: error: unknown key 'numerics.spacng' in [numerics] (known: spacing, "
-                      "kernel, h_factor, cfl, max_dt, shepard_every, density_diffusion, "
-                      "boundary, end_time)");
+  EXPECT_CONTAINS(
+      errorOf(text),
+      at(text, "spacng") +
+          "1: error: unknown key 'numerics.spacng' in [numerics] (known: setup, spacing, "
+          "kernel, h_factor, cfl, max_dt, shepard_every, density_diffusion, "
+          "boundary, end_time)");
   // A misspelt required key is reported as unknown, not as missing.
   const std::string typo = replaced(kMinimal2D, "spacing", "spacng");
   EXPECT_CONTAINS(errorOf(typo), "unknown key 'numerics.spacng' in [numerics]");

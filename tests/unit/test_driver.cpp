@@ -9,6 +9,7 @@
 #include <fsi/Case.hpp>
 #include <fsi/Coupler.hpp>
 #include <fsi/Driver.hpp>
+#include <fsi/Validate.hpp>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -247,6 +248,78 @@ TEST(Driver, ResumeChecksTheCheckpointBeforeIndexingByIt) {
   const fsi::Case thinner = fsi::parseFullCase(boxInWater(2), "box.toml");
   EXPECT_NE(resumeError(thinner, bag).find("a changed layers, spacing or mesh?"),
             std::string::npos);
+}
+
+// The whole case's checks are the library's (fsi::validate): the case
+// reader reports them at the key's line, and a case made of parameter
+// structs (the coupler API's) gets the same error from the driver.
+TEST(Driver, ACaseOfParameterStructsGetsTheReadersErrors) {
+  const std::string sunk = boxInWater(3);
+  // The box's bottom 2 cm below the tank's floor: into the floor's layers.
+  std::string text = sunk;
+  text.replace(text.find("min = [0.1, 0.05]"), 17, "min = [0.1, -0.02]");
+  try {
+    (void)fsi::parseFullCase(text, "sunk.toml");
+    FAIL() << "a body sunk into the floor passed";
+  } catch (const fsi::CaseError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("sunk.toml:19:1: error: key 'body[0].min': the body 'box'"), std::string::npos)
+        << m;
+    EXPECT_NE(m.find("into wall[0]"), std::string::npos) << m;
+  }
+  fsi::Case c = fsi::parseFullCase(sunk, "box.toml");
+  c.bodies[0].box.min[1] = -0.02;  // the same, made by hand
+  EXPECT_THROW(fsi::validate(c), fsi::CaseError);
+  try {
+    fsi::Driver run(c, fsi::RunOptions{});
+    FAIL() << "the driver took a body sunk into the floor";
+  } catch (const fsi::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'body[0].min': the body 'box'"), std::string::npos)
+        << e.what();
+  }
+  // A structure's range, from the library's table (fsi::paramRanges()).
+  c = fsi::parseFullCase(sunk, "box.toml");
+  c.bodies[0].layers = 0;
+  try {
+    (void)fsi::validate(c);
+    FAIL() << "layers = 0 passed";
+  } catch (const fsi::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'body[0].layers': must be in [1, 10], got 0"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(fsi::paramRange("body.layers").lo, 1.0);
+}
+
+// The recommended setup is the library's default (every shipped validation
+// case runs it), and the seed paper's one switch away: a case file's
+// [numerics] setup = "paper", or sph::applySetup().
+TEST(Driver, TheRecommendedSetupIsTheDefault) {
+  const sph::CaseParams p;
+  EXPECT_EQ(p.fluid.q1, 0.1);
+  EXPECT_EQ(p.fluid.q2, 0.02);
+  EXPECT_EQ(p.numerics.density_diffusion, 0.1);
+  EXPECT_EQ(p.numerics.shepard_every, 30);
+  EXPECT_EQ(p.numerics.h_factor, 1.3);
+  EXPECT_EQ(p.numerics.boundary, sph::BoundaryType::Dynamic);
+  EXPECT_EQ(p.numerics.kernel, sph::KernelType::CubicSpline);
+  const std::string bare = fallingBlock("");
+  const fsi::Case recommended = fsi::parseFullCase(bare, "bare.toml");
+  EXPECT_EQ(recommended.fluid.fluid.q2, 0.02);
+  EXPECT_EQ(recommended.fluid.numerics.density_diffusion, 0.1);
+  std::string text = bare;
+  text.replace(text.find("[numerics]\n"), 10, "[numerics]\nsetup = \"paper\"\n");
+  const fsi::Case paper = fsi::parseFullCase(text, "paper.toml");
+  EXPECT_EQ(paper.fluid.fluid.q2, 1e-12);
+  EXPECT_EQ(paper.fluid.numerics.density_diffusion, 0.0);
+  sph::CaseParams q;
+  sph::applySetup(q, sph::Setup::Paper);
+  EXPECT_EQ(q.fluid.q2, 1e-12);
+  EXPECT_EQ(q.numerics.density_diffusion, 0.0);
+  // A key given explicitly overrides the preset.
+  text.replace(text.find("setup = \"paper\"\n"), 16,
+               "setup = \"paper\"\ndensity_diffusion = 0.05\n");
+  EXPECT_EQ(fsi::parseFullCase(text, "paper.toml").fluid.numerics.density_diffusion, 0.05);
 }
 
 }  // namespace

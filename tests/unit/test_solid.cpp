@@ -410,6 +410,62 @@ TEST(ElasticSolid, SaveAndRestoreRepeatAStepBitForBit) {
   for (std::size_t i = 0; i < first.size(); ++i) ASSERT_EQ(first[i], s.displacement()[i]) << i;
 }
 
+// What a run asks of a solid between its steps changes none of them: its
+// energies (the outputs), and a state saved on the way (a checkpoint or the
+// run's last good state) between a save and the restore of an implicit
+// step, bit for bit.
+TEST(ElasticSolid, QueriesBetweenStepsChangeNothing) {
+  SolidParams p = cantilever2d(10, 1, MaterialParams::Model::StVenantKirchhoff);
+  auto run = [&](bool ask) {
+    ElasticSolid s(p);
+    s.setNodalForces(fsi::tractionLoads(s.mesh(), "xmax", {0, -200.0, 0}));
+    for (int i = 0; i < 4; ++i) {
+      s.advance(1e-3);
+      if (ask) (void)s.kineticEnergy(), (void)s.strainEnergy();
+    }
+    const auto atStart = s.saveState();  // an implicit step's start
+    s.advance(1e-3);
+    if (ask) (void)s.saveState();  // a checkpoint taken in between
+    s.restoreState(atStart);       // the step repeated
+    s.advance(1e-3);
+    if (ask) (void)s.kineticEnergy();
+    s.advance(1e-3);
+    return std::pair{s.displacement(), s.velocity()};
+  };
+  const auto plain = run(false), asked = run(true);
+  for (std::size_t i = 0; i < plain.first.size(); ++i) {
+    ASSERT_EQ(plain.first[i], asked.first[i]) << i;
+    ASSERT_EQ(plain.second[i], asked.second[i]) << i;
+  }
+}
+
+// A step whose Newton iterates turn an element inside out (a solid far too
+// soft for its load: E given in MPa, say) fails as a diverged solve (a
+// run's exit code 7, with its last good state), naming the solid, the
+// time, the element and the likely cause; the solid is left as it was.
+TEST(ElasticSolid, AnElementTurnedInsideOutIsADivergedStepNamingTheElement) {
+  SolidParams p = cantilever2d(4, 1, MaterialParams::Model::NeoHookean);
+  p.material.youngs_modulus = 10.0;  // meant: 10 MPa
+  ElasticSolid s(p);
+  s.setNodalForces(fsi::tractionLoads(s.mesh(), "xmax", {-2e3, -2e3, 0}));
+  double before = 0.0;
+  try {
+    for (int i = 0; i < 200; ++i) {
+      before = s.time();
+      s.advance(2e-2);
+    }
+    FAIL() << "the steps did not fail";
+  } catch (const fsi::Error& e) {
+    EXPECT_EQ(e.kind(), fsi::Error::Kind::Diverged) << e.what();
+    const std::string m = e.what();
+    EXPECT_NE(m.find("solid 'beam': the step from t = "), std::string::npos) << m;
+    EXPECT_NE(m.find("element "), std::string::npos) << m;
+    EXPECT_NE(m.find("turned inside out"), std::string::npos) << m;
+    EXPECT_NE(m.find("youngs_modulus = 10 Pa"), std::string::npos) << m;
+  }
+  EXPECT_EQ(s.time(), before);
+}
+
 // A checkpoint: a fresh solid (another process's, in a restart) given the
 // saved state goes on bit for bit as the saved one does, because the state
 // carries generalized-alpha's acceleration; restarting the integrator

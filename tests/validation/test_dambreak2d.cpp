@@ -1,29 +1,38 @@
-// Dry dam break (2D) against Martin & Moyce (1952): front position x/a at
-// T = t sqrt(2g/a) = 1.0, 1.5, 2.0, 2.5 after one fitted time shift.
+// Dry dam break (2D) against Martin & Moyce (1952): the shipped case
+// dambreak2d through the driver, as sphfsi run runs it; its probes.csv
+// (the front probe) read back. Metric (data/validation/dambreak2d): the
+// front x/a at T = t sqrt(2g/a) = 1.0, 1.5, 2.0, 2.5 after one fitted time
+// shift |dT| <= 0.3; bound 5 % at each.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "support/CaseRun.hpp"
+#include "support/Validation.hpp"
 
 namespace {
 
 TEST(DamBreak2D, FrontMatchesMartinMoyce) {
-  const sph::CaseParams p = sphtest::shippedCase("dambreak2d");
+  const sphtest::ShippedRun r = sphtest::runShipped("dambreak2d");
+  ASSERT_TRUE(r.complete);
+  const sph::CaseParams& p = r.c.fluid;
   const double a = p.fluid_blocks.at(0).box.max[0] - p.fluid_blocks.at(0).box.min[0];
   const double g = 9.81, scale = std::sqrt(2.0 * g / a);
   const double tankLength = p.walls.at(0).box.max[0];
   ASSERT_GE(tankLength, 5.0 * a);  // room for the front up to T = 3
+  ASSERT_GE(p.numerics.end_time * scale, 3.0);
 
-  sph::Simulation<2> sim(p);
-  const auto s = sphtest::runSampled(sim, 3.0 / scale, 0.001);
+  const sphtest::Table probes = sphtest::readCsv((r.dir / "probes.csv").string());
+  const std::vector<double> t = sphtest::column(probes, "t"), x = sphtest::column(probes, "front");
   std::vector<double> T, X;
-  for (std::size_t k = 0; k < s.t.size(); ++k) {
-    T.push_back(s.t[k] * scale);
-    X.push_back(s.probe[0][k] / a);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] * scale > 3.0) break;
+    T.push_back(t[k] * scale);
+    X.push_back(x[k] / a);
   }
+  ASSERT_GT(T.size(), 100u);
   // The front has not reached the far wall at T = 3 (the probe reads up to
-  // dp/2 past the last particle, which the wall holds ~dp off it).
+  // dp/2 past the last particle, which the wall holds ~dp off it), and it
+  // never recedes by more than dp/2 (the probe's resolution).
   EXPECT_LT(X.back() * a, tankLength - 2.0 * p.numerics.h_factor * p.numerics.spacing);
   for (std::size_t k = 1; k < X.size(); ++k)
     EXPECT_GT(X[k], X[k - 1] - 0.5 * p.numerics.spacing / a) << "front receded at T = " << T[k];
@@ -35,7 +44,7 @@ TEST(DamBreak2D, FrontMatchesMartinMoyce) {
     std::vector<double> e;
     for (double Tk : at) {
       const double xr = sphtest::interpolate(ref.cols[0], ref.cols[1], Tk);
-      e.push_back((sphtest::interpolate(T, X, Tk - shift) - xr) / xr);
+      e.push_back(sphtest::interpolate(T, X, Tk - shift) / xr);
     }
     return e;
   };
@@ -43,19 +52,19 @@ TEST(DamBreak2D, FrontMatchesMartinMoyce) {
   double best = 0.0, bestCost = INFINITY;
   for (int k = -60; k <= 60; ++k) {
     double cost = 0.0;
-    for (double e : errors(0.005 * k)) cost += e * e;
+    for (double e : errors(0.005 * k)) cost += (e - 1.0) * (e - 1.0);
     if (cost < bestCost) bestCost = cost, best = 0.005 * k;
   }
-  const auto shifted = errors(best), unshifted = errors(0.0);
   std::printf("dam break 2D (a/dp = %.0f): shift dT = %.3f\n", a / p.numerics.spacing, best);
-  for (std::size_t k = 0; k < at.size(); ++k)
-    std::printf("  T = %.1f: error %+.1f %% shifted, %+.1f %% unshifted\n", at[k], 100 * shifted[k],
-                100 * unshifted[k]);
   // The best shift lies inside the searched +-0.3, not clipped at its edge.
-  ASSERT_LT(std::abs(best), 0.3 - 0.005);
-  // 5 %: the bound, about the spread of the digitized experiments.
-  for (std::size_t k = 0; k < at.size(); ++k)
-    EXPECT_LT(std::abs(shifted[k]), 0.05) << "T = " << at[k];
+  sphtest::check(r, sphtest::absolute("time shift dT", best, 0.0, 0.3 - 0.005, ""));
+  const std::vector<double> shifted = errors(best);
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    char name[64];
+    std::snprintf(name, sizeof name, "front x/a at T = %.1f, shifted", at[k]);
+    // 5 %: about the spread of the digitized experiments.
+    sphtest::check(r, sphtest::relative(name, shifted[k], 1.0, 0.05, "Martin & Moyce's"));
+  }
 }
 
 }  // namespace

@@ -1,19 +1,17 @@
-// Dam break over a wet bed (2D, the Janosi geometry): the bore front's
-// position against Stoker's shallow-water solution over 0.6-1.2 s.
-//
-// The metric is the front's position, not its speed: the front probe jumps
-// by a few cm where the breaking bore throws water ahead or a crest drops
-// below the probe's height, and a slope fitted over 0.6 s turns one such
-// jump into 5-10 % of speed (over 0.5-1.2 s instead of 0.6-1.2 s the same
-// run's fitted speed moves from -2 % to -5 %, and between builds it read
-// -3 % to -15 %). The position error over the window, RMS and mean,
-// relative to the distance Stoker's front has travelled, takes such a jump
-// for what it is: a few cm out of a metre.
+// Dam break over a wet bed (2D, the Janosi geometry), the shipped case
+// through the driver: the bore front (probes.csv) against Stoker's
+// shallow-water solution over 0.6-1.2 s, by its speed (the published
+// metric, a fitted slope) and by its position (RMS and mean error against
+// the distance travelled). The front probe jumps by a few cm where the
+// breaking bore throws water ahead or a crest drops below the probe's
+// height, and a slope fitted over 0.6 s turns one such jump into 5-10 % of
+// speed (between builds it read -3 % to -15 %); the position error takes
+// such a jump for what it is, a few cm out of a metre.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "support/CaseRun.hpp"
+#include "support/Validation.hpp"
 
 namespace {
 
@@ -41,18 +39,22 @@ TEST(WetBed2D, BoreFrontFollowsStoker) {
   EXPECT_NEAR(h2, 0.0634, 5e-5);
   EXPECT_NEAR(s, 1.186, 5e-4);
 
-  sph::CaseParams p = sphtest::shippedCase("wetbed2d");
+  const sphtest::ShippedRun r = sphtest::runShipped("wetbed2d");
+  ASSERT_TRUE(r.complete);
+  const sph::CaseParams& p = r.c.fluid;
   ASSERT_EQ(p.probes.at(0).name, "bore_front");
   EXPECT_NEAR(p.probes.at(0).min_height, 0.5 * (d + h2), 0.002);
-  sph::Simulation<2> sim(p);
-  const auto series = sphtest::runSampled(sim, 1.2, 0.005);
+  ASSERT_GE(p.numerics.end_time, 1.2);
+  const sphtest::Table probes = sphtest::readCsv((r.dir / "probes.csv").string());
+  const std::vector<double> times = sphtest::column(probes, "t");
+  const std::vector<double> front = sphtest::column(probes, "bore_front");
 
   // Stoker's front leaves the gate (x = 0.38 m) at t = 0 and runs at s.
   const double gate = 0.38;
   double sq = 0, bias = 0, travel = 0, n = 0;
-  double st = 0, sx = 0, stt = 0, stx = 0;  // least-squares speed, for the record
-  for (std::size_t k = 0; k < series.t.size(); ++k) {
-    const double t = series.t[k], x = series.probe[0][k];
+  double st = 0, sx = 0, stt = 0, stx = 0;  // the least-squares speed
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const double t = times[k], x = front[k];
     if (t < 0.6 || t > 1.2) continue;
     ASSERT_TRUE(std::isfinite(x)) << "no bore front at t = " << t;
     const double e = x - (gate + s * t);
@@ -62,19 +64,22 @@ TEST(WetBed2D, BoreFrontFollowsStoker) {
   const double rms = std::sqrt(sq / n), mean = bias / n;
   travel /= n;
   const double speed = (n * stx - st * sx) / (n * stt - st * st);
-  std::printf(
-      "wet bed: bore front over 0.6-1.2 s against Stoker's: RMS %.1f mm (%.1f %% of its mean "
-      "travel %.3f m), mean %+.1f mm (%+.1f %%); fitted speed %.3f m/s against %.3f (%+.1f %%)\n",
-      1e3 * rms, 100 * rms / travel, travel, 1e3 * mean, 100 * mean / travel, speed, s,
-      100 * (speed - s) / s);
-  // 5 % of the travel (5 cm): the gate, lifted at 1.5 m/s, takes 0.1 s to
+  // The front's position over the window against the distance Stoker's
+  // front has travelled: 5 %. The gate, lifted at 1.5 m/s, takes 0.1 s to
   // clear the reservoir's depth, which Stoker's instantaneous release does
   // not have (up to ~0.05 s, 6 cm, of delay), and the breaking front is not
-  // the shallow-water jump (it leads or trails it by a few dp). Measured:
-  // docs/validation/wetbed2d.md (RMS about 2 %, mean within 0.5 %, both
-  // builds).
-  EXPECT_LT(rms, 0.05 * travel);
-  EXPECT_LT(std::abs(mean), 0.05 * travel);
+  // the shallow-water jump (it leads or trails it by a few dp).
+  sphtest::check(r, sphtest::atMost("front position RMS error over 0.6-1.2 s, of the travel",
+                                    rms / travel, 0.05));
+  sphtest::check(r, sphtest::atMost("front position mean error over 0.6-1.2 s, of the travel",
+                                    std::abs(mean) / travel, 0.05));
+  // The bore speed, a least-squares line through the front over the same
+  // window: 15 % (data/validation/wetbed2d/README.md: the flow is 2D and
+  // turbulent near the gate, which opens in finite time). The front probe
+  // jumps by a few cm where the breaking bore throws water ahead, so the
+  // fitted slope scatters by several per cent from build to build.
+  sphtest::check(
+      r, sphtest::relative("bore speed over 0.6-1.2 s", speed, s, 0.15, "Stoker's 1.186 m/s"));
 }
 
 }  // namespace

@@ -1,23 +1,26 @@
-// Dam-break bore on a square column (3D): the force on the column against
-// the Yeh-Petroff experiment, at a resolution CI affords (dp = 2 cm).
+// Dam-break bore on a square column (3D): the force on the column
+// (loads/column.csv of the shipped case through the driver) against the
+// Yeh-Petroff experiment, at a resolution CI affords (dp = 2 cm).
 //
 // The metric is the (data/validation/yeh_petroff/README.md): one
 // alignment on the time the force first exceeds 5 N, both series smoothed
 // over 0.04 s. At dp = 2 cm the 1 cm wet bed becomes one 2 cm layer and the
 // column is 6 particles wide. The shipped case runs the recommended setup
 // (docs/method.md: dynamic boundary, q1 = 0.1, q2 = 0.02, density diffusion
-// 0.1); it is held to the bounds where it meets them and to what it
-// gives where it does not (the impact peak, the RMS), so that the miss is
-// recorded and a change that makes it worse fails. The modified dynamic
-// boundary, an option, keeps a test of its impact.
+// 0.1); it is held to the bounds (the misses, the impact peak and
+// the RMS at this resolution, are listed in known_misses.txt), and its own
+// figures are guarded by the regression tests below, so that a change that
+// makes a miss worse fails. The modified dynamic boundary, an option, keeps
+// a regression guard of its impact.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fsi/Coupler.hpp>
-#include <functional>
+#include <fsi/Driver.hpp>
 
-#include "support/CaseRun.hpp"
+#include "support/Validation.hpp"
 
 namespace {
 
@@ -70,34 +73,10 @@ Metrics metrics(const Series& s) {
   return m;
 }
 
-/// The shipped case at dp = 2 cm with `adjust` applied to its parameters, run
-/// to `end`: 5 ms averages of the streamwise load, as in loads/column.csv.
-/// The fluid's diagnostics at the end go to `diag` if given.
-Series runCoarse(double end, const std::function<void(sph::CaseParams&)>& adjust = {},
-                 sph::Diagnostics* diag = nullptr) {
-  auto c = fsi::loadFullCase(sphtest::sourcePath("data/cases/yeh_petroff3d.toml"));
-  c.fluid.numerics.spacing = 0.02;  // CI resolution
-  sphtest::applySetup(c.fluid);
-  if (adjust) adjust(c.fluid);
-  c.fluid.output.probe_interval = 0.005;
-  sph::validate(c.fluid);
-  EXPECT_EQ(c.bodies.at(0).name, "column");
-  fsi::Coupler<3> coupler(c.fluid, c.bodies);
-  Series sim;
-  fsi::LoadsAverage avg;
-  double next = 0.005;
-  while (coupler.time() < end) {
-    const double dt = coupler.fluid().nextDt();
-    coupler.step();
-    avg.add(coupler.loads(0), dt);
-    if (coupler.time() < next) continue;
-    next += 0.005;
-    sim.t.push_back(coupler.time() - 0.5 * avg.span());
-    sim.f.push_back(avg.mean().force[0]);
-    avg.reset();
-  }
-  if (diag) *diag = coupler.fluid().diagnostics();
-  return sim;
+/// The streamwise load rows of a run (loads/column.csv: 5 ms means).
+Series columnLoads(const std::filesystem::path& dir) {
+  const sphtest::Table t = sphtest::readCsv((dir / "loads" / "column.csv").string());
+  return {sphtest::column(t, "t"), sphtest::column(t, "Fx")};
 }
 
 Series experiment() {
@@ -143,44 +122,72 @@ Comparison compare(const Series& sim) {
 // setting wrote a 21.6 MN row), not a load.
 constexpr double kRowBound = 1000.0 * 5.0 * 9.81 * 0.3 * 0.12 * 0.3;
 
-// The shipped case (the recommended setup) at 2 cm to 2 s. Measured here
-// (AMD EPYC, -march=native): see docs/validation/yeh_petroff3d.md.
+// The shipped case (the recommended setup) through the driver at 2 cm, to
+// its end (2 s). Measured here (AMD EPYC, -march=native): see
+// docs/validation/yeh_petroff3d.md. The bounds are the issue's
+// (data/validation/yeh_petroff/README.md): peak 20 %, plateau 15 %, the
+// minimum's time 0.1 s, RMS 25 % of the peak.
 TEST(YehPetroff, ShippedCaseAtCoarseResolution) {
-  sph::Diagnostics dg;
-  const Series sim = runCoarse(2.0, {}, &dg);
-  std::printf("Yeh-Petroff (dp = 2 cm, shipped case): ");
+  const sphtest::ShippedRun r = sphtest::runShipped("yeh_petroff3d", {.spacing = 0.02});
+  ASSERT_TRUE(r.complete);
+  ASSERT_EQ(r.c.bodies.at(0).name, "column");
+  ASSERT_EQ(r.c.fluid.output.probe_interval, 0.005);  // the rows the metric smooths
+  const Series sim = columnLoads(r.dir);
+  std::printf("Yeh-Petroff (%s): ", r.label.c_str());
   const Comparison c = compare(sim);
-  const double maxRow = *std::max_element(sim.f.begin(), sim.f.end());
-  const double minRow = *std::min_element(sim.f.begin(), sim.f.end());
-  std::printf("rows %.1f to %.1f N; %zu fluid particles lost; %zu steps with penetration\n", minRow,
-              maxRow, dg.lost_fluid, dg.penetrations);
-  EXPECT_LT(maxRow, kRowBound);
-  EXPECT_GT(minRow, -kRowBound);
-  EXPECT_EQ(dg.penetrations, 0u);     // no fluid particle reaches the column's or a wall's surface
-  EXPECT_LT(std::abs(c.shift), 0.3);  // the bore arrives on time
-  EXPECT_NEAR(c.m.plateau, c.e.plateau, 0.15 * c.e.plateau);  // the 15 %
-  EXPECT_NEAR(c.m.tmin, c.e.tmin, 0.1);                       // the 0.1 s
-  EXPECT_LT(c.m.fmin, 0.0);                                   // the load turns negative
-  // Misses. The dynamic boundary holds the bore's front 1.2-1.3 dp off the
-  // face and meets it with a spike of about 30 ms: at 2 cm the smoothed
-  // peak is about twice the experiment's (the bound is 20 %), and
-  // the spike carries most of the RMS (bound 25 %). Held here to the
-  // impact being met and to no more than 2.5 times the experiment's peak,
-  // and the RMS to 40 % of it.
-  EXPECT_GT(c.m.peak, c.e.peak);
-  EXPECT_LT(c.m.peak, 2.5 * c.e.peak);
-  EXPECT_LT(c.rms, 0.4 * c.e.peak);
+  sphtest::check(r, sphtest::absolute("arrival shift", c.shift, 0.0, 0.3, "s"));
+  sphtest::check(r, sphtest::relative("force peak (smoothed 0.04 s)", c.m.peak, c.e.peak, 0.20,
+                                      "the experiment's"));
+  sphtest::check(r, sphtest::relative("force plateau 0.55-0.9 s", c.m.plateau, c.e.plateau, 0.15,
+                                      "the experiment's"));
+  sphtest::check(r, sphtest::absolute("time of the force minimum", c.m.tmin, c.e.tmin, 0.1, "s"));
+  sphtest::check(r, sphtest::atMost("RMS force error over 0-2 s, of the experiment's peak",
+                                    c.rms / c.e.peak, 0.25));
+  // A load row beyond the physical bound is a particle pressed into the
+  // column, not a load.
+  EXPECT_LT(*std::max_element(sim.f.begin(), sim.f.end()), kRowBound);
+  EXPECT_GT(*std::min_element(sim.f.begin(), sim.f.end()), -kRowBound);
+  EXPECT_LT(c.m.fmin, 0.0);  // the load turns negative
+}
+
+// Regression guards at 2 cm (the code's own figures; the validation above
+// holds the experiment's bounds): the dynamic boundary holds the bore's
+// front 1.2-1.3 dp off the face and meets it with a spike of about 30 ms,
+// so the smoothed peak is about twice the experiment's, and the spike
+// carries most of the RMS. A change that moves them is seen: the peak
+// within [1.6, 2.3] x the experiment's (measured 1.94), the RMS at most
+// 35 % of its peak (measured 29 %), and no fluid particle reaching a face.
+TEST(YehPetroffRegression, ImpactAndRmsOfTheDynamicBoundaryAtCoarseResolution) {
+  const sphtest::ShippedRun r = sphtest::runShipped("yeh_petroff3d", {.spacing = 0.02});
+  ASSERT_TRUE(r.complete);
+  const Comparison c = compare(columnLoads(r.dir));
+  EXPECT_GT(c.m.peak, 1.6 * c.e.peak);
+  EXPECT_LT(c.m.peak, 2.3 * c.e.peak);
+  EXPECT_LT(c.rms, 0.35 * c.e.peak);
+  const sphtest::Table diag = sphtest::readCsv((r.dir / "diagnostics.csv").string());
+  EXPECT_EQ(sphtest::column(diag, "penetrations").back(), 0.0);
+  EXPECT_EQ(sphtest::column(diag, "lost_fluid").back(), 0.0);
 }
 
 // The modified dynamic boundary (an option, English et al. 2022), the rest
-// of the shipped case unchanged: the dynamic boundary's cushion in front of
-// the face is gone and the smoothed impact peak comes within 25 % above the
-// experiment's at this resolution (the coarse bed layer is 2 cm, twice the
-// experiment's). The first 0.6 s hold the impact.
-TEST(YehPetroff, ImpactPeakWithMdbcAtCoarseResolution) {
-  sph::Diagnostics dg;
-  const Series sim = runCoarse(
-      0.6, [](sph::CaseParams& p) { p.numerics.boundary = sph::BoundaryType::Modified; }, &dg);
+// of the shipped case unchanged, through the driver to 0.6 s (the impact):
+// the cushion in front of the face is gone and the smoothed impact peak
+// comes within 25 % above the experiment's at this resolution (the coarse
+// bed layer is 2 cm, twice the experiment's). A regression guard of the
+// option: its own figure, measured +13 %.
+TEST(YehPetroffRegression, ImpactPeakWithMdbcAtCoarseResolution) {
+  fsi::Case c = fsi::loadFullCase(sphtest::sourcePath("data/cases/yeh_petroff3d.toml"));
+  c.fluid.numerics.spacing = 0.02;
+  c.fluid.numerics.end_time = 0.6;
+  c.fluid.numerics.boundary = sph::BoundaryType::Modified;
+  sph::validate(c.fluid);
+  const std::filesystem::path dir =
+      std::filesystem::path(SPHFSI_BINARY_DIR) / "validation-runs" / "yeh_petroff3d_mdbc";
+  std::filesystem::remove_all(dir);
+  fsi::RunOptions o;
+  o.output = dir;
+  fsi::Driver(c, o).run();
+  const Series sim = columnLoads(dir);
   const Series es = smooth(experiment(), 0.04);
   const Series ss = smooth(sim, 0.04);
   const double peak = *std::max_element(ss.f.begin(), ss.f.end());

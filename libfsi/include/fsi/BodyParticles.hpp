@@ -72,4 +72,12 @@ sph::Particles<D> particlesWithBodies(const sph::CaseParams& fluid,
                                       const std::vector<BodySpec>& bodies,
                                       const std::vector<std::unique_ptr<Structure>>& structures);
 
+/// The fluid sites each structure takes the place of (the fluid's
+/// particles there are not created; particlesWithBodies): per structure,
+/// the bodies first (structures[k] of bodies[k]), then the others.
+template <int D>
+std::vector<std::size_t> displacedFluid(const sph::CaseParams& fluid,
+                                        const std::vector<BodySpec>& bodies,
+                                        const std::vector<const Structure*>& structures);
+
 }  // namespace fsi

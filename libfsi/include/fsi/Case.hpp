@@ -45,6 +45,10 @@ struct Case {
   std::vector<LoadMeshSpec> load_meshes;
   std::string petsc_options;
   RunSpec run;
+  /// What the case reader found plausible but suspicious ("FILE:LINE:COL:
+  /// warning: key 'K': ..."; fsi::validate's warnings), for `check` and
+  /// `run` to print.
+  std::vector<std::string> warnings;
 };
 /// Reads and validates a case file; throws CaseError (also if the file cannot be opened).
 Case loadFullCase(const std::string& path);

@@ -61,6 +61,10 @@ struct RunOptions {
   std::int64_t checkpoint_steps = -1;  ///< -1: the case's run.checkpoint_steps
   double checkpoint_seconds = -1.0;    ///< -1: the case's run.checkpoint_seconds
   double progress_seconds = 2.0;       ///< wall time between progress lines
+  /// Stop after this many steps (a smoke test of a case; 0: run to the
+  /// end time). The run then finishes as at its end: the last frame, the
+  /// last rows, the summary.
+  std::int64_t max_steps = 0;
   /// PETSc options beyond the case's [petsc] (kept in checkpoints).
   std::string petsc_options;
   /// The case file's path and text, kept in every checkpoint (a restart
@@ -103,6 +107,10 @@ class Driver {
   /// start() (the API's readCheckpoint): the same, the files just written
   /// replaced by the checkpointed run's.
   void resume(const StateBag& bag);
+  /// Reports the set-up (the fluid, each structure and load mesh, the
+  /// fluid the structures take the place of, the case's warnings) to the
+  /// observer, as start() does first (`sphfsi check`).
+  void report() const;
   /// Reports the set-up; opens the outputs and writes the first frame and
   /// rows (or, resumed, continues the run's outputs from the checkpoint).
   void start();
@@ -110,7 +118,7 @@ class Driver {
   /// averages, the rows and frames that fall due, a checkpoint when due or
   /// asked for, a progress line. Throws RunFailure.
   void step();
-  /// The case's end time is reached.
+  /// The case's end time is reached (or RunOptions::max_steps).
   bool finished() const;
   /// The end frame, the last rows and the summary.
   void finish();

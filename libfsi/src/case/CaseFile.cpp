@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fsi/Case.hpp>
 #include <fsi/Error.hpp>
+#include <fsi/Validate.hpp>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -52,7 +53,9 @@ class Reader : TomlReader {
   void readPetsc(const Table& top, Case& c) const;
   void readRun(const Table& top, Case& c) const;
   void readLoadMeshes(const Table& top, Case& c) const;
-  void checkGeometry(const Table& top, const Case& c) const;
+  void checkCase(const Table& top, Case& c) const;
+  toml::source_position positionOf(const Table& top, const std::string& key) const;
+  bool paper_ = false;  ///< [numerics] setup = "paper"
   /// The DOF named by key `key` of `t` ("x", "y", "z", "rx", "ry", "rz").
   std::size_t dofIndex(const Table& t, std::string_view key, const toml::node& n) const;
 };
@@ -115,7 +118,7 @@ void Reader::readFluid(const Table& top, sph::FluidParams& f) const {
 
   f.viscosity = numberOr(t, "viscosity");
   f.q1 = numberOr(t, "q1");
-  f.q2 = numberOr(t, "q2");
+  f.q2 = number(t, "q2").value_or(paper_ ? 1e-12 : spec(t, "q2").number());
   f.boundary_viscosity = numberOr(t, "boundary_viscosity");
 }
 
@@ -132,7 +135,8 @@ void Reader::readNumerics(const Table& top, sph::NumericsParams& n) const {
   n.cfl = numberOr(t, "cfl");
   n.max_dt = numberOr(t, "max_dt");
   n.shepard_every = integerOr(t, "shepard_every");
-  n.density_diffusion = numberOr(t, "density_diffusion");
+  n.density_diffusion =
+      number(t, "density_diffusion").value_or(paper_ ? 0.0 : spec(t, "density_diffusion").number());
   n.boundary =
       choiceOr(t, "boundary") == 0 ? sph::BoundaryType::Dynamic : sph::BoundaryType::Modified;
   n.end_time = requiredNumber(t, "end_time", "simulated time [s]");
@@ -437,6 +441,11 @@ Case Reader::read(const toml::table& top_table) {
   Case c;
   sph::CaseParams& p = c.fluid;
   readCase(top, p);  // first: sets the dimension the arrays are checked against
+  {
+    // The numerics preset, before the keys it gives defaults to.
+    const Table n = subTable(top, "numerics");
+    paper_ = n.tbl != nullptr && n.get("setup") != nullptr && choiceOr(n, "setup") == 1;
+  }
   readFluid(top, p.fluid);
   readNumerics(top, p.numerics);
   readPhysics(top, p);
@@ -453,100 +462,47 @@ Case Reader::read(const toml::table& top_table) {
   readLoadMeshes(top, c);
   readPetsc(top, c);
   readRun(top, c);
-  checkGeometry(top, c);
+  checkCase(top, c);
   return c;
 }
 
-/// Geometry that cannot be what the user meant: fluid outside the tank it
-/// is meant to fill (its particles would fall out of the domain, or the
-/// sites inside the tank's walls would silently not be created), and a
-/// point probe inside a body or a block wall (it would read no fluid).
-void Reader::checkGeometry(const Table& top, const Case& c) const {
-  const sph::CaseParams& p = c.fluid;
-  const int D = dim_;
-  constexpr double eps = 1e-9;  // [m]: boxes that touch are not overlapping
-  auto within = [&](const sph::Box& in, const sph::Box& out) {
-    for (int d = 0; d < D; ++d)
-      if (in.min[d] < out.min[d] - eps || in.max[d] > out.max[d] + eps) return false;
-    return true;
-  };
-  auto overlaps = [&](const sph::Box& a, const sph::Box& b) {
-    for (int d = 0; d < D; ++d)
-      if (a.max[d] <= b.min[d] + eps || a.min[d] >= b.max[d] - eps) return false;
-    return true;
-  };
-  auto boxText = [&](const sph::Box& b) {
-    std::string lo, hi;
-    for (int d = 0; d < D; ++d) {
-      lo += fmt::format("{}{:g}", d ? ", " : "", b.min[d]);
-      hi += fmt::format("{}{:g}", d ? ", " : "", b.max[d]);
-    }
-    return fmt::format("[{}] to [{}]", lo, hi);
-  };
-  const std::vector<Table> blocks = entries(top, "fluid_block");
-  std::vector<std::size_t> tanks;
-  for (std::size_t j = 0; j < p.walls.size(); ++j)
-    if (p.walls[j].shape == sph::WallSpec::Shape::Tank) tanks.push_back(j);
-  for (std::size_t k = 0; k < p.fluid_blocks.size() && !tanks.empty(); ++k) {
-    const sph::Box& b = p.fluid_blocks[k].box;
-    bool inside = false;
-    for (std::size_t j : tanks) inside = inside || within(b, p.walls[j].box);
-    if (inside) continue;
-    for (std::size_t j : tanks) {
-      if (!overlaps(b, p.walls[j].box)) continue;
-      fail(blocks[k].keyPos("max"),
-           fmt::format("key '{}': the block {} reaches past the inside of wall[{}] (a tank, {}): "
-                       "the fluid sites in and beyond its walls would not be created",
-                       blocks[k].keyOf("max"), boxText(b), j, boxText(p.walls[j].box)));
-    }
-    fail(blocks[k].keyPos("min"),
-         fmt::format("key '{}': the block {} lies outside every tank [[wall]] ({}): its water "
-                     "would fall out of the domain",
-                     blocks[k].keyOf("min"), boxText(b), boxText(p.walls[tanks[0]].box)));
+/// The whole case's checks (fsi::checkCase: the structures' ranges, the
+/// solids' coupling, geometry), each error at its key's line; the warnings
+/// kept in Case::warnings with their line.
+void Reader::checkCase(const Table& top, Case& c) const {
+  for (const CaseIssue& issue : fsi::checkCase(c)) {
+    const toml::source_position at = positionOf(top, issue.key);
+    const std::string text =
+        issue.key.empty() ? issue.message : fmt::format("key '{}': {}", issue.key, issue.message);
+    if (!issue.warning) fail(at, text);
+    c.warnings.push_back(fmt::format("{}: warning: {}", location(file_, at), text));
   }
-  const std::vector<Table> probes = entries(top, "probe");
-  for (std::size_t k = 0; k < p.probes.size(); ++k) {
-    const sph::ProbeSpec& pr = p.probes[k];
-    if (pr.type == sph::ProbeSpec::Type::WallPressure &&
-        !sph::wallFaceAt(p, pr.position, p.numerics.spacing)) {
-      fail(probes[k].keyPos("position"),
-           fmt::format("key '{}': the wall-pressure probe '{}' is on no wall face: it must lie on "
-                       "the wetted face of a [[wall]] or within dp = {:g} m of it in the fluid",
-                       probes[k].keyOf("position"), pr.name, p.numerics.spacing));
-    }
-    if (pr.type != sph::ProbeSpec::Type::Pressure && pr.type != sph::ProbeSpec::Type::Velocity)
-      continue;
-    auto at = [&](std::string_view what) {
-      fail(probes[k].keyPos("position"),
-           fmt::format("key '{}': the probe '{}' lies inside {}, where there is no fluid to read",
-                       probes[k].keyOf("position"), pr.name, what));
-    };
-    auto inBox = [&](const sph::Box& b) {  // strictly: a probe on a face is in the fluid
-      for (int d = 0; d < D; ++d)
-        if (pr.position[d] <= b.min[d] + eps || pr.position[d] >= b.max[d] - eps) return false;
-      return true;
-    };
-    for (std::size_t j = 0; j < p.walls.size(); ++j)
-      if (p.walls[j].shape == sph::WallSpec::Shape::Block && inBox(p.walls[j].box))
-        at(fmt::format("wall[{}] (a block)", j));
-    for (const fsi::BodySpec& b : c.bodies) {
-      bool in = true;
-      if (b.shape == fsi::BodySpec::Shape::Box) {
-        in = inBox(b.box);
-      } else {
-        double r2 = 0.0;
-        for (int d = 0; d < D; ++d) {
-          if (D == 3 && d == b.axis) {
-            in = in && std::abs(pr.position[d] - b.centre[d]) < 0.5 * b.length;
-            continue;
-          }
-          r2 += (pr.position[d] - b.centre[d]) * (pr.position[d] - b.centre[d]);
-        }
-        in = in && r2 < b.radius * b.radius;
-      }
-      if (in) at(fmt::format("the body '{}'", b.name));
-    }
+}
+
+/// Where a key of an issue is written: "wall[2].max" (or the entry, its
+/// name, where the key is not written), "run.min_dt_ratio", "" (the start).
+toml::source_position Reader::positionOf(const Table& top, const std::string& key) const {
+  toml::source_position start{1, 1};
+  const auto bracket = key.find('[');
+  if (bracket != std::string::npos) {
+    const std::string section = key.substr(0, bracket);
+    const std::size_t index = std::stoul(key.substr(bracket + 1));
+    const auto dot = key.find("].");
+    const std::vector<Table> all = entries(top, section);
+    if (index >= all.size()) return start;
+    const Table& t = all[index];
+    const std::string sub = dot == std::string::npos ? "" : key.substr(dot + 2);
+    if (!sub.empty() && t.get(sub)) return t.keyPos(sub);
+    if (t.get("name")) return t.keyPos("name");
+    return t.tbl->source().begin;
   }
+  const auto dot = key.find('.');
+  if (dot == std::string::npos) return start;
+  const Table t = subTable(top, key.substr(0, dot));
+  const std::string sub = key.substr(dot + 1);
+  if (t.tbl != nullptr && sub.find('.') == std::string::npos && t.get(sub)) return t.keyPos(sub);
+  if (t.tbl != nullptr) return t.tbl->source().begin;
+  return start;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <climits>
 #include <fsi/CaseSchema.hpp>
+#include <fsi/Validate.hpp>
 #include <limits>
 #include <stdexcept>
 
@@ -16,7 +17,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr sph::Range kAny{};
 constexpr sph::Range kPositive{0.0, kInf, true, false};
 constexpr sph::Range kNonNegative{0.0, kInf, false, false};
+/// The ranges are the libraries' (sph::paramRanges(), fsi::paramRanges()).
 const sph::Range& lib(std::string_view key) { return sph::paramRange(key); }
+const sph::Range& fsiRange(std::string_view key) { return fsi::paramRange(key); }
 
 constexpr std::string_view kIntro =
     R"(A case is one TOML file. `sphfsi check CASE.toml` validates it without
@@ -77,9 +80,9 @@ std::vector<Section> build() {
             lib("fluid.viscosity")},
            {"q1", T::Number, "0.1", "",
             "quadratic artificial-viscosity coefficient (eq. 6); recommended 0.1", lib("fluid.q1")},
-           {"q2", T::Number, "1e-12", "",
-            "linear artificial-viscosity coefficient (eq. 6); the seed paper's 1e-12, "
-            "recommended 0.02",
+           {"q2", T::Number, "0.02", "",
+            "linear artificial-viscosity coefficient (eq. 6): the recommended setup's 0.02; "
+            "1e-12 (the seed paper's) with `numerics.setup = \"paper\"`",
             lib("fluid.q2")},
            {"boundary_viscosity", T::Number, "1", "",
             "factor on the artificial viscosity between a fluid particle and a boundary (wall, "
@@ -90,15 +93,26 @@ std::vector<Section> build() {
             lib("fluid.boundary_viscosity")},
        },
        R"(Exactly one of `sound_speed`, `bulk_modulus`, `max_velocity` is required;
-the chosen c0 and k0 are printed at start. The defaults of `q1`/`q2` follow
-the seed paper (Q1 in 0.01–0.1, Q2 = 1e-12). Unlike LS-DYNA, **zero means
-zero** here (LS-DYNA replaces 0 by its default 0.06).)"});
+the chosen c0 and k0 are printed at start. The defaults of `q1`/`q2` are
+the recommended setup's (the seed paper: Q1 in 0.01–0.1, Q2 = 1e-12, which
+`numerics.setup = "paper"` selects). Unlike LS-DYNA, **zero means zero**
+here (LS-DYNA replaces 0 by its default 0.06).)"});
   s.push_back(
       {"numerics",
        false,
        "required",
        "",
        {
+           {"setup",
+            T::Choice,
+            "recommended",
+            "",
+            "the numerics preset the keys below default to: `\"recommended\"` (the "
+            "[recommended setup](method.md#the-recommended-setup), which every shipped "
+            "validation case runs) or `\"paper\"` (the seed paper's: `fluid.q2` = 1e-12 and "
+            "`density_diffusion` = 0); a key given explicitly overrides the preset",
+            kAny,
+            {"recommended", "paper"}},
            {"spacing",
             T::Number,
             "",
@@ -132,12 +146,13 @@ zero** here (LS-DYNA replaces 0 by its default 0.06).)"});
             "Shepard density filter (eqs. 3–4) on the fluid every N steps; 0 = off. Recommended "
             "30",
             lib("numerics.shepard_every")},
-           {"density_diffusion", T::Number, "0", "",
+           {"density_diffusion", T::Number, "0.1", "",
             "δ of the density diffusion term added to the continuity equation of fluid "
             "particles, fluid neighbours only: Molteni & Colagrossi, Comput. Phys. Commun. 180 "
             "(2009) 861–872, with the hydrostatic part of the density difference removed as in "
             "Fourtakas, Domínguez, Vacondio & Rogers, Computers & Fluids 190 (2019) 346–361 "
-            "([method](method.md#density-diffusion)). 0 = off (the seed paper). Recommended 0.1",
+            "([method](method.md#density-diffusion)). 0 = off (the seed paper's, "
+            "`setup = \"paper\"`); the default is the recommended setup's 0.1",
             lib("numerics.density_diffusion")},
            {"boundary",
             T::Choice,
@@ -414,27 +429,22 @@ for the pressure in the water.)"});
            {"min", T::Vector, "", "m", "box: lower corner", kAny, {}, false, "`dimension`"},
            {"max", T::Vector, "", "m", "box: upper corner", kAny, {}, false, "`dimension`"},
            {"centre", T::Vector, "", "m", "cylinder: centre", kAny, {}, false, "`dimension`"},
-           {"radius", T::Number, "", "m", "cylinder: radius", kPositive},
-           {"length", T::Number, "", "m", "cylinder in 3D: length along `axis`", kPositive},
+           {"radius", T::Number, "", "m", "cylinder: radius", fsiRange("body.radius")},
+           {"length", T::Number, "", "m", "cylinder in 3D: length along `axis`",
+            fsiRange("body.length")},
            {"axis", T::Choice, "z", "", "cylinder in 3D: its axis", kAny, {"x", "y", "z"}},
            {"density", T::Number, "", "kg/m³",
             "density or mass, one of them: mass and inertia about the centre of mass follow "
             "from the shape",
-            kPositive},
-           {"mass", T::Number, "", "kg (kg/m in 2D)", "see density", kPositive},
-           {"layers",
-            T::Integer,
-            "3",
-            "",
+            fsiRange("body.density")},
+           {"mass", T::Number, "", "kg (kg/m in 2D)", "see density", fsiRange("body.mass")},
+           {"layers", T::Integer, "3", "",
             "particle layers under the surface (the fluid sees them as boundary particles)",
-            {1.0, 10.0}},
-           {"substeps",
-            T::Integer,
-            "1",
-            "",
+            fsiRange("body.layers")},
+           {"substeps", T::Integer, "1", "",
             "structure (RK4) steps per advance; the coupler sub-cycles on its own where a "
             "spring makes the body's stable step shorter than the fluid's",
-            {1.0, 1000.0}},
+            fsiRange("body.substeps")},
            {"fixed", T::Strings, "", "",
             "DOFs held at their initial value, from `\"x\"`, `\"y\"`, `\"z\"`, `\"rx\"`, "
             "`\"ry\"`, `\"rz\"` (rotations about the world axes). In 2D only `x`, `y`, `rz` "
@@ -474,23 +484,31 @@ Each body writes, during the run:
   velocity [rad/s]), the state at the row's time.
 
 `scripts/plot_series.py RUN --body NAME` plots them.)"});
-  s.push_back({"body.spring",
-               true,
-               "zero or more per body",
-               "",
-               {
-                   {"dof",
-                    T::Choice,
-                    "",
-                    "",
-                    "the DOF it acts on",
-                    kAny,
-                    {kDofNames.begin(), kDofNames.end()},
-                    true},
-                   {"stiffness", T::Number, "", "N/m or N m/rad", "k", kNonNegative, {}, true},
-                   {"damping", T::Number, "0", "N s/m or N m s/rad", "c", kNonNegative},
-               },
-               "The DOF also feels −k (u − u0) − c du/dt."});
+  s.push_back(
+      {"body.spring",
+       true,
+       "zero or more per body",
+       "",
+       {
+           {"dof",
+            T::Choice,
+            "",
+            "",
+            "the DOF it acts on",
+            kAny,
+            {kDofNames.begin(), kDofNames.end()},
+            true},
+           {"stiffness",
+            T::Number,
+            "",
+            "N/m or N m/rad",
+            "k",
+            fsiRange("body.spring.stiffness"),
+            {},
+            true},
+           {"damping", T::Number, "0", "N s/m or N m s/rad", "c", fsiRange("body.spring.damping")},
+       },
+       "The DOF also feels −k (u − u0) − c du/dt."});
   s.push_back({"body.prescribed",
                true,
                "zero or more per body",
@@ -506,7 +524,7 @@ Each body writes, during the run:
                     true},
                    {"velocity", T::Number, "0", "m/s or rad/s", "V", kAny},
                    {"amplitude", T::Number, "0", "m or rad", "A", kAny},
-                   {"frequency", T::Number, "0", "Hz", "f", kNonNegative},
+                   {"frequency", T::Number, "0", "Hz", "f", fsiRange("body.prescribed.frequency")},
                    {"phase", T::Number, "0", "rad", "φ", kAny},
                },
                "u(t) − u0 = V t + A (sin(2π f t + φ) − sin φ)."});
@@ -580,25 +598,30 @@ Each body writes, during the run:
             "(small strain)",
             kAny,
             {"neo_hookean", "st_venant_kirchhoff", "linear"}},
-           {"youngs_modulus", T::Number, "", "Pa", "E", kPositive, {}, true},
+           {"youngs_modulus", T::Number, "", "Pa", "E", fsiRange("solid.youngs_modulus"), {}, true},
            {"poisson_ratio",
             T::Number,
             "",
             "",
             "ν, in [0, 0.5)",
-            {0.0, 0.5, false, true},
+            fsiRange("solid.poisson_ratio"),
             {},
             true},
-           {"density", T::Number, "", "kg/m³", "ρs, reference configuration", kPositive, {}, true},
-           {"rayleigh_mass", T::Number, "0", "1/s", "α of the damping C = α M + β K0",
-            kNonNegative},
-           {"rayleigh_stiffness", T::Number, "0", "s", "β of the damping", kNonNegative},
-           {"spectral_radius",
+           {"density",
             T::Number,
-            "0.8",
             "",
+            "kg/m³",
+            "ρs, reference configuration",
+            fsiRange("solid.density"),
+            {},
+            true},
+           {"rayleigh_mass", T::Number, "0", "1/s", "α of the damping C = α M + β K0",
+            fsiRange("solid.rayleigh_mass")},
+           {"rayleigh_stiffness", T::Number, "0", "s", "β of the damping",
+            fsiRange("solid.rayleigh_stiffness")},
+           {"spectral_radius", T::Number, "0.8", "",
             "generalized-α's ρ∞: 1 keeps every mode, 0 damps the unresolved ones fastest",
-            {0.0, 1.0}},
+            fsiRange("solid.spectral_radius")},
            {"clamped", T::Strings, "", "", "boundary groups held fixed"},
            {"wetted",
             T::Strings,
@@ -609,12 +632,8 @@ Each body writes, during the run:
             kAny,
             {},
             true},
-           {"layers",
-            T::Integer,
-            "3",
-            "",
-            "interface particle layers under the wetted groups",
-            {1.0, 10.0}},
+           {"layers", T::Integer, "3", "", "interface particle layers under the wetted groups",
+            fsiRange("solid.layers")},
            {"coupling",
             T::Choice,
             "explicit",
@@ -627,22 +646,15 @@ Each body writes, during the run:
            {"coupling_tolerance", T::Number, "1e-4", "",
             "implicit: the step is converged when the interface motion's residual is below this "
             "fraction of the interface's displacement",
-            kPositive},
-           {"coupling_iterations",
-            T::Integer,
-            "20",
-            "",
-            "implicit: the most sub-iterations per step",
-            {1.0, 200.0}},
-           {"advance_every",
-            T::Integer,
-            "1",
-            "",
+            fsiRange("solid.coupling_tolerance")},
+           {"coupling_iterations", T::Integer, "20", "",
+            "implicit: the most sub-iterations per step", fsiRange("solid.coupling_iterations")},
+           {"advance_every", T::Integer, "1", "",
             "explicit: the solid advances once per this many fluid steps (the fluid "
             "sub-cycles), under the loads averaged over the last such window, its interface "
             "moving linearly in time in between; its outputs are then its state at its own "
             "time, up to that many steps ahead of the fluid's",
-            {1.0, 1000.0}},
+            fsiRange("solid.advance_every")},
            {"prescribed", T::Tables, "", "",
             "groups with an imposed displacement: "
             "[`[[solid.prescribed]]`](#solidprescribed-zero-or-more-per-solid)"},
@@ -671,26 +683,26 @@ Each solid writes, during the run:
   2, ... beside the particles (part 0): the deformed mesh with
   `displacement`, `velocity`, `green_lagrange_strain`, `cauchy_stress` and
   `von_mises`.)"});
-  s.push_back(
-      {"solid.prescribed",
-       true,
-       "zero or more per solid",
-       "",
-       {
-           {"group", T::String, "", "", "the boundary group", kAny, {}, true},
-           {"displacement",
-            T::Vector,
-            "",
-            "m",
-            "u imposed at the end of the ramp",
-            kAny,
-            {},
-            true,
-            "`dimension`"},
-           {"ramp_time", T::Number, "0", "s",
-            "u rises as (1 − cos(π t / T)) / 2 over T; 0: imposed from the start", kNonNegative},
-       },
-       ""});
+  s.push_back({"solid.prescribed",
+               true,
+               "zero or more per solid",
+               "",
+               {
+                   {"group", T::String, "", "", "the boundary group", kAny, {}, true},
+                   {"displacement",
+                    T::Vector,
+                    "",
+                    "m",
+                    "u imposed at the end of the ramp",
+                    kAny,
+                    {},
+                    true,
+                    "`dimension`"},
+                   {"ramp_time", T::Number, "0", "s",
+                    "u rises as (1 − cos(π t / T)) / 2 over T; 0: imposed from the start",
+                    fsiRange("solid.prescribed.ramp_time")},
+               },
+               ""});
   s.push_back(
       {"solid.probe",
        true,
@@ -773,22 +785,22 @@ step); see [the coupling API page](coupling-api.md#loads-for-other-tools).)"});
            {"checkpoint_steps", T::Integer, "0", "",
             "write a checkpoint every N steps; 0 = not by steps. `sphfsi run "
             "--checkpoint-every N` overrides it",
-            kNonNegative},
+            fsiRange("run.checkpoint_steps")},
            {"checkpoint_seconds", T::Number, "1800", "s",
             "write a checkpoint every this many seconds of wall time; 0 = not by time. `sphfsi "
             "run --checkpoint-wall S` overrides it",
-            kNonNegative},
+            fsiRange("run.checkpoint_seconds")},
            {"checkpoints_kept", T::Integer, "2", "",
             "how many of the newest checkpoints are kept (older ones are removed)",
-            sph::Range{1.0, kInf, false, false}},
+            fsiRange("run.checkpoints_kept")},
            {"min_dt_ratio", T::Number, "1e-3", "",
             "the run stops (exit code 6) when dt falls below this fraction of the first step's: "
             "dt collapses when the flow is blowing up",
-            sph::Range{0.0, 1.0, true, true}},
+            fsiRange("run.min_dt_ratio")},
            {"max_lost_fraction", T::Number, "0.01", "",
             "the run stops (exit code 5) when more than this fraction of the fluid particles has "
-            "left the domain; 1 = never",
-            sph::Range{0.0, 1.0, false, false}},
+            "left the domain (elsewhere than through an outflow face); 1 = never",
+            fsiRange("run.max_lost_fraction")},
        },
        R"(Checkpoints go to `<output>/checkpoints/checkpoint_<step>.h5` (HDF5,
 written to a temporary file and renamed, so each is complete or absent);

@@ -18,16 +18,6 @@ class SolidReader : TomlReader {
                       std::vector<std::string>& names) const;
   std::vector<Table> solids(const Table& top) const { return entries(top, "solid"); }
   /// All solids must couple the same way (the coupler iterates them together).
-  void checkCoupling(const std::vector<Table>& tables, const std::vector<fsi::SolidSpec>& s) const {
-    for (std::size_t k = 1; k < s.size(); ++k)
-      if (s[k].coupling != s[0].coupling || s[k].coupling_tolerance != s[0].coupling_tolerance ||
-          s[k].coupling_iterations != s[0].coupling_iterations)
-        fail(tables[k].keyPos("name"),
-             fmt::format("{}: coupling, coupling_tolerance and coupling_iterations must be the "
-                         "same in every [[solid]] (the coupler iterates them together)",
-                         tables[k].title));
-  }
-
  private:
   fsi::SolidMesh mesh(const Table& t) const;
   /// A group named at key `key` (entry `index` of an array) must exist.
@@ -159,7 +149,7 @@ std::vector<fsi::SolidSpec> readSolids(const Table& top, const std::string& file
   std::vector<fsi::SolidSpec> out;
   const std::vector<Table> tables = r.solids(top);
   for (const Table& t : tables) out.push_back(r.read(t, fluid, names));
-  r.checkCoupling(tables, out);
+  // The solids' coupling agreeing is the whole case's check (fsi::checkCase).
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <fsi/Driver.hpp>
 #include <fsi/Structure.hpp>
+#include <fsi/Validate.hpp>
 #include <sph/io/WriteGuard.hpp>
 
 #include "DriverImpl.hpp"
@@ -51,19 +52,24 @@ fs::path findCheckpoint(const fs::path& path) {
 namespace run {
 
 namespace {
-/// The case, after its PETSc options and the run's went into PETSc's
-/// database (before the structures' solvers are made).
-const Case& withPetscOptions(const Case& c, const RunOptions& opt) {
+/// The case, checked whole (fsi::validate: a case made of parameter
+/// structs gets the case reader's errors), after its PETSc options and the
+/// run's went into PETSc's database (before the structures' solvers are
+/// made).
+Case checked(const Case& c, const RunOptions& opt) {
+  Case out = c;
+  const std::vector<std::string> warnings = validate(c);
+  if (out.warnings.empty()) out.warnings = warnings;  // a file's keep their line
   if (!c.petsc_options.empty() || !opt.petsc_options.empty())
     insertOptions(c.petsc_options + " " + opt.petsc_options);
-  return c;
+  return out;
 }
 }  // namespace
 
 template <int D>
 DriverD<D>::DriverD(const Case& c, const RunOptions& opt, RunObserver& observer,
                     std::vector<std::unique_ptr<Structure>> others)
-    : case_(withPetscOptions(c, opt)),
+    : case_(checked(c, opt)),
       opt_(opt),
       observer_(observer),
       coupler_(case_.fluid, case_.bodies, case_.solids, std::move(others)),
@@ -186,13 +192,57 @@ void DriverD<D>::start() {
   lastSteps_ = steps0_ = sim().steps();
 }
 
+// What follows a step: the loads' averages, the coupling's counters, the
+// rows and frames that fall due, a checkpoint when due or asked for, a
+// progress line.
 template <int D>
-void DriverD<D>::step() {
-  if (!started_) throw Error("Driver::step(): call start() first", Error::Kind::Order);
+void DriverD<D>::afterStep(double dt) {
   const sph::Simulation<D>& s = sim();
   const double tEnd = endTime();
   const double fEvery = case_.fluid.output.frame_interval;
   const double pEvery = case_.fluid.output.probe_interval;
+  if (out_) out_->accumulate(dt);
+  iterationSum_ += coupler_.iterations();
+  intervalIterations_ += coupler_.iterations();
+  ++intervalSteps_;
+  iterationMax_ = std::max<std::int64_t>(iterationMax_, coupler_.iterations());
+  if (!coupler_.converged()) ++unconverged_;
+  if (pEvery == 0.0 || s.time() >= nextProbe_) {
+    sample();
+    while (pEvery > 0.0 && nextProbe_ <= s.time()) nextProbe_ += pEvery;
+  }
+  if (fEvery > 0.0 && s.time() >= nextFrame_) {
+    if (s.time() < tEnd) writeFrame();
+    while (nextFrame_ <= s.time()) nextFrame_ = static_cast<double>(++frameCount_) * fEvery;
+  }
+  applyStop();
+  const auto now = Clock::now();
+  const int signal = observer_.stopSignal();
+  const bool byTime = ckSeconds_ > 0.0 &&
+                      std::chrono::duration<double>(now - lastCheckpoint_).count() >= ckSeconds_;
+  const bool bySteps = ckSteps_ > 0 && s.steps() % ckSteps_ == 0;
+  if (s.steps() % kGuardEvery == 0 || signal || byTime || bySteps) capture(good_);
+  if ((signal || byTime || bySteps) && s.time() < tEnd) {
+    std::string saved = "no output folder, no checkpoint written";
+    if (out_) {
+      const fs::path p = writeBag(good_);
+      lastCheckpoint_ = Clock::now();
+      saved =
+          fmt::format("checkpoint {}; continue with: sphfsi restart {}", p.string(), p.string());
+    }
+    if (signal)
+      throw RunFailure(128 + signal, fmt::format("stopped by {} at step {}, t = {:.6g} s; {}",
+                                                 signal == SIGINT ? "SIGINT" : "SIGTERM", s.steps(),
+                                                 s.time(), saved));
+  }
+  if (std::chrono::duration<double>(now - lastReport_).count() >= opt_.progress_seconds)
+    reportProgress(now);
+}
+
+template <int D>
+void DriverD<D>::step() {
+  if (!started_) throw Error("Driver::step(): call start() first", Error::Kind::Order);
+  const sph::Simulation<D>& s = sim();
   try {
     const double dt = s.nextDt();
     const std::string where = fmt::format("at step {}, t = {:.6g} s", s.steps() + 1, s.time());
@@ -217,42 +267,18 @@ void DriverD<D>::step() {
       fail(kRunExit, fmt::format("the step failed {}: {}", where, e.what()));
     }
     check();
-    if (out_) out_->accumulate(dt);
-    iterationSum_ += coupler_.iterations();
-    intervalIterations_ += coupler_.iterations();
-    ++intervalSteps_;
-    iterationMax_ = std::max<std::int64_t>(iterationMax_, coupler_.iterations());
-    if (!coupler_.converged()) ++unconverged_;
-    if (pEvery == 0.0 || s.time() >= nextProbe_) {
-      sample();
-      while (pEvery > 0.0 && nextProbe_ <= s.time()) nextProbe_ += pEvery;
+    try {
+      afterStep(dt);
+    } catch (const RunFailure&) {
+      throw;
+    } catch (const sph::io::WriteError&) {
+      throw;
+    } catch (const std::exception& e) {
+      // A failure in what follows the step (an output of a state that is
+      // not finite, say): the run stops with the last good state written.
+      fail(kRunExit,
+           fmt::format("{} (after step {}, t = {:.6g} s)", e.what(), s.steps(), s.time()));
     }
-    if (fEvery > 0.0 && s.time() >= nextFrame_) {
-      if (s.time() < tEnd) writeFrame();
-      while (nextFrame_ <= s.time()) nextFrame_ = static_cast<double>(++frameCount_) * fEvery;
-    }
-    applyStop();
-    const auto now = Clock::now();
-    const int signal = observer_.stopSignal();
-    const bool byTime = ckSeconds_ > 0.0 &&
-                        std::chrono::duration<double>(now - lastCheckpoint_).count() >= ckSeconds_;
-    const bool bySteps = ckSteps_ > 0 && s.steps() % ckSteps_ == 0;
-    if (s.steps() % kGuardEvery == 0 || signal || byTime || bySteps) capture(good_);
-    if ((signal || byTime || bySteps) && s.time() < tEnd) {
-      std::string saved = "no output folder, no checkpoint written";
-      if (out_) {
-        const fs::path p = writeBag(good_);
-        lastCheckpoint_ = Clock::now();
-        saved =
-            fmt::format("checkpoint {}; continue with: sphfsi restart {}", p.string(), p.string());
-      }
-      if (signal)
-        throw RunFailure(128 + signal, fmt::format("stopped by {} at step {}, t = {:.6g} s; {}",
-                                                   signal == SIGINT ? "SIGINT" : "SIGTERM",
-                                                   s.steps(), s.time(), saved));
-    }
-    if (std::chrono::duration<double>(now - lastReport_).count() >= opt_.progress_seconds)
-      reportProgress(now);
   } catch (const sph::io::WriteError& e) {
     // The disk is full (or the folder read-only): the outputs written so far
     // are whole up to the last checkpoint, which a restart cuts them back to.
@@ -376,6 +402,7 @@ Driver::~Driver() = default;
 
 void Driver::resume(const StateBag& bag) { impl_->d->resume(bag); }
 void Driver::start() { impl_->d->start(); }
+void Driver::report() const { impl_->d->report(); }
 void Driver::step() { impl_->d->step(); }
 bool Driver::finished() const { return impl_->d->finished(); }
 void Driver::finish() { impl_->d->finish(); }

@@ -25,6 +25,7 @@ struct DriverBase {
   virtual ~DriverBase() = default;
   virtual void resume(const StateBag& bag) = 0;
   virtual void start() = 0;
+  virtual void report() const = 0;
   virtual void step() = 0;
   virtual bool finished() const = 0;
   virtual void finish() = 0;
@@ -46,8 +47,12 @@ class DriverD final : public DriverBase {
           std::vector<std::unique_ptr<Structure>> others);
   void resume(const StateBag& bag) override;
   void start() override;
+  void report() const override { reportSetup(); }
   void step() override;
-  bool finished() const override { return sim().time() >= endTime(); }
+  bool finished() const override {
+    return sim().time() >= endTime() ||
+           (opt_.max_steps > 0 && sim().steps() - steps0_ >= opt_.max_steps);
+  }
   void finish() override;
   void setStop(double t) override;
   double time() const override { return sim().time(); }
@@ -82,6 +87,7 @@ class DriverD final : public DriverBase {
   void saveRecords(StateBag& bag) const;
   void restoreRecords(const StateBag& bag);
   void applyStop();
+  void afterStep(double dt);
   /// Writes a bag into RUN/checkpoints, keeping the newest run.checkpoints_kept.
   std::filesystem::path writeBag(const StateBag& bag);
   void writeFrame();

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fsi/BodyParticles.hpp>
 #include <limits>
 
 #include "DriverImpl.hpp"
@@ -132,6 +133,31 @@ void DriverD<D>::reportSetup() const {
        ++k)
     say(fmt::format("interface '{}': {} particles (an external code's structure)",
                     coupler_.structure(k).name(), coupler_.structureParticles(k)));
+  {
+    // The fluid not created where a structure is: never silent.
+    std::vector<const Structure*> all;
+    for (std::size_t k = 0; k < coupler_.structureCount(); ++k)
+      all.push_back(&coupler_.structure(k));
+    const std::vector<std::size_t> displaced = displacedFluid<D>(params, case_.bodies, all);
+    const double dp = params.numerics.spacing, cell = D == 2 ? dp * dp : dp * dp * dp;
+    double total = static_cast<double>(s.diagnostics().fluid_particles);
+    for (std::size_t n : displaced) total += static_cast<double>(n);
+    for (std::size_t k = 0; k < displaced.size(); ++k) {
+      if (displaced[k] == 0) continue;
+      const std::size_t nb = coupler_.bodyCount(), ns = coupler_.solidCount();
+      const std::string who =
+          k < nb        ? fmt::format("body[{}] '{}'", k, case_.bodies[k].name)
+          : k < nb + ns ? fmt::format("solid[{}] '{}'", k - nb, coupler_.structure(k).name())
+                        : fmt::format("interface '{}'", coupler_.structure(k).name());
+      say(fmt::format(
+          "fluid     {} takes the place of {} fluid particles of the fluid blocks ({:.4g} m{} of "
+          "water, {:.3g} % of it): not created there",
+          who, displaced[k], static_cast<double>(displaced[k]) * cell,
+          D == 2 ? "^2 per metre" : "^3", 100.0 * static_cast<double>(displaced[k]) / total));
+    }
+  }
+  for (const std::string& w : case_.warnings)
+    say(w.find("warning") == std::string::npos ? "warning   " + w : w);
   for (std::size_t k = 0; k < case_.load_meshes.size(); ++k) {
     const LoadMeshSpec& m = case_.load_meshes[k];
     say(fmt::format("loads     '{}': body '{}''s loads on {} nodes of {} ({} {} elements)", m.name,
@@ -148,12 +174,15 @@ void DriverD<D>::reportSetup() const {
       lo = std::min(lo, b.box.min[D - 1]);
       hi = std::max(hi, b.box.max[D - 1]);
     }
+    // Where the case states its expected v_max (max_velocity: c0 = 10
+    // v_max), it is taken at its word (a settling column falls nowhere);
+    // the run's own check warns if the flow outruns it.
     const double vfall = hi > lo ? std::sqrt(2.0 * gn * (hi - lo)) : 0.0;
-    if (vfall > 0.1 * s.eos().c0())
+    if (!params.fluid.sound.max_velocity && vfall > 0.1 * s.eos().c0())
       say(fmt::format(
           "warning   c0 = {:.4g} m/s is below 10 x sqrt(2 g H) = {:.4g} m/s, the speed of a fall "
           "over the fluid's height H = {:.4g} m: the weakly compressible assumption needs c0 >= "
-          "10 v_max (raise fluid.sound_speed or max_velocity)",
+          "10 v_max (raise fluid.sound_speed, or give the expected max_velocity)",
           s.eos().c0(), 10.0 * vfall, hi - lo));
   }
   if (opt_.output.empty()) return;

@@ -1,3 +1,5 @@
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fsi/ElasticSolid.hpp>
@@ -173,13 +175,10 @@ struct ElasticSolid::Impl {
   double t = 0.0;
   double staticLambda = 1.0;  ///< load factor during solveStatic()
   int newtonIts = 0;
-  // restoreState(): the integrator may roll back one step to a saved state.
-  mutable double saveSerial = 0.0;
-  mutable double lastSaveSerial = -1.0;
-  mutable int stepsSinceSave = 0;
   PetscReal newtonHistory[2] = {0, 0}, staticHistory[2] = {0, 0};  ///< for newtonConverged
   /// What went wrong inside a PETSc callback (thrown again by the caller).
   std::string callbackError;
+  Error::Kind callbackKind = Error::Kind::Run;
 
   /// Runs a callback's body; an fsi::Error becomes a PETSc error code
   /// whose message the caller throws again (see rethrow()).
@@ -187,8 +186,13 @@ struct ElasticSolid::Impl {
   PetscErrorCode guarded(F body) {
     try {
       body();
+    } catch (const Error& e) {
+      callbackError = e.what();
+      callbackKind = e.kind();
+      return PETSC_ERR_NOT_CONVERGED;
     } catch (const std::exception& e) {
       callbackError = e.what();
+      callbackKind = Error::Kind::Run;
       return PETSC_ERR_NOT_CONVERGED;
     }
     return 0;
@@ -198,7 +202,7 @@ struct ElasticSolid::Impl {
     if (ierr != 0 && !callbackError.empty()) {
       const std::string m = std::move(callbackError);
       callbackError.clear();
-      throw Error(m);
+      throw Error(m, callbackKind);
     }
     petsc::check(ierr, what);
   }
@@ -333,7 +337,16 @@ struct ElasticSolid::Impl {
     ElVec fe;
     ElMat Ke;
     for (std::size_t e = 0; e < p.mesh.elementCount(); ++e) {
-      elementForce(e, disp, fe, K ? &Ke : nullptr);
+      try {
+        elementForce(e, disp, fe, K ? &Ke : nullptr);
+      } catch (const Error& err) {  // the element named: an inverted one, say
+        std::string nodes;
+        const std::size_t* c = p.mesh.element(e);
+        for (int a = 0; a < nen; ++a) nodes += (a ? " " : "") + std::to_string(c[a]);
+        throw Error(
+            "element " + std::to_string(e) + " (0-based; nodes " + nodes + "): " + err.what(),
+            Error::Kind::Diverged);
+      }
       const auto d = elementDofs(e);
       for (std::size_t r = 0; r < d.size(); ++r)
         fint[static_cast<std::size_t>(d[r])] += fe[static_cast<int>(r)];
@@ -618,7 +631,7 @@ void ElasticSolid::setState(std::span<const double> u0, std::span<const double> 
     throw Error("solid '" + I.p.name + "': setState needs " + std::to_string(I.ndof) +
                 " displacements and velocities");
   Structure::State s;
-  s.push_back(std::numeric_limits<double>::quiet_NaN());  // matches no save
+  s.push_back(0.0);
   s.push_back(I.t);
   s.push_back(1.0);  // the integrator restarts
   s.insert(s.end(), u0.begin(), u0.end());
@@ -651,7 +664,17 @@ void ElasticSolid::advance(double dt) {
                     newtonFailureNote(I.ts, I.p.mesh, I.ndof),
                 Error::Kind::Diverged);
   }
-  I.checkCall(ierr, "TSStep");
+  if (ierr != 0) {
+    // A callback's failure (an element turned inside out): the solver
+    // failed at this step, named with its time, element and likely cause.
+    const std::string m = std::move(I.callbackError);
+    I.callbackError.clear();
+    throw Error(fmt::format("solid '{}': the step from t = {:.6g} s failed: {}. The solid may be "
+                            "too soft for its loads (youngs_modulus = {:g} Pa: is it in Pa?), or "
+                            "the step too long for it (a smaller numerics.cfl)",
+                            I.p.name, I.t, m, I.p.material.youngs_modulus),
+                Error::Kind::Diverged);
+  }
   TSConvergedReason reason;
   check(TSGetConvergedReason(I.ts, &reason), "TSGetConvergedReason");
   if (reason < 0)
@@ -672,7 +695,6 @@ void ElasticSolid::advance(double dt) {
   check(TS2GetSolution(I.ts, &Xs, &Vs), "TS2GetSolution");
   Impl::toStd(Xs, I.u);
   Impl::toStd(Vs, I.v);
-  ++I.stepsSinceSave;
 }
 
 void ElasticSolid::solveStatic(int loadSteps) {
@@ -744,6 +766,16 @@ void ElasticSolid::nodalStrainStress(std::vector<Sym6>& strain, std::vector<Sym6
       double detJ = 0.0;
       I.gradients(e, ref[static_cast<std::size_t>(a)], s, G, detJ);
       const Mat3 F = I.deformationGradient(e, G, I.u);
+      if (!(F.determinant() > 0.0)) {
+        // Inverted at this node (the quadrature points, where the solve
+        // holds the material, may not be): the output shows it as NaN.
+        for (int k = 0; k < 6; ++k) {
+          strain[c[a]][static_cast<std::size_t>(k)] = std::numeric_limits<double>::quiet_NaN();
+          cauchy[c[a]][static_cast<std::size_t>(k)] = std::numeric_limits<double>::quiet_NaN();
+        }
+        ++count[c[a]];
+        continue;
+      }
       evaluateMaterial(I.p.material, F, mp, nullptr);
       const bool linear = I.p.material.model == MaterialParams::Model::Linear;
       const Mat3 E = linear ? Mat3(0.5 * (F + F.transpose()) - Mat3::Identity())
@@ -766,13 +798,15 @@ void ElasticSolid::nodalStrainStress(std::vector<Sym6>& strain, std::vector<Sym6
 }
 
 double ElasticSolid::kineticEnergy() const {
+  // In vectors of its own (the integrator's residual R is left alone).
   const Impl& I = *impl_;
-  Impl::fromStd(I.v, I.R);
+  petsc::VecHandle v, Mv;
+  petsc::check(VecDuplicate(I.X, v.out()), "VecDuplicate");
+  petsc::check(VecDuplicate(I.X, Mv.out()), "VecDuplicate");
+  Impl::fromStd(I.v, v);
   PetscScalar vMv = 0.0;
-  petsc::VecHandle Mv;
-  petsc::check(VecDuplicate(I.R, Mv.out()), "VecDuplicate");
-  petsc::check(MatMult(I.M, I.R, Mv), "MatMult");
-  petsc::check(VecDot(I.R, Mv, &vMv), "VecDot");
+  petsc::check(MatMult(I.M, v, Mv), "MatMult");
+  petsc::check(VecDot(v, Mv, &vMv), "VecDot");
   return 0.5 * vMv;
 }
 
@@ -792,20 +826,23 @@ double ElasticSolid::strainEnergy() const {
   return W;
 }
 
+// The state: [unused (0), t, restart flag, u, v, a]; the flag is 0 when the
+// state carries generalized-alpha's acceleration a (the next step starts
+// from it), 1 when the integrator must restart there. Saving changes
+// nothing; a restore always sets the whole state (TSRollBack of the last
+// step, which an implicit step's repeat could use, gives the same bits:
+// ElasticSolid.QueriesBetweenStepsChangeNothing).
 Structure::State ElasticSolid::saveState() const {
   const Impl& I = *impl_;
   Structure::State s;
   s.reserve(3 + 3 * I.ndof);
-  I.saveSerial += 1.0;
-  s.push_back(I.saveSerial);
+  s.push_back(0.0);
   s.push_back(I.t);
   s.push_back(1.0);  // the next step restarts the integrator, unless:
   s.insert(s.end(), I.u.begin(), I.u.end());
   s.insert(s.end(), I.v.begin(), I.v.end());
   s.resize(3 + 3 * I.ndof, 0.0);
   if (saveAlpha2Acceleration(I.ts, I.ndof, s.data() + 3 + 2 * I.ndof)) s[2] = 0.0;
-  I.lastSaveSerial = I.saveSerial;
-  I.stepsSinceSave = 0;
   return s;
 }
 
@@ -815,27 +852,19 @@ void ElasticSolid::restoreState(const Structure::State& s) {
   if (s.size() != 3 + 3 * I.ndof)
     throw Error("solid '" + I.p.name + "': a saved state of " + std::to_string(s.size()) +
                 " numbers does not fit this solid");
-  const bool sameSave = s[0] == I.lastSaveSerial;
-  if (sameSave && I.stepsSinceSave == 0) return;  // nothing moved since
   std::copy(s.begin() + 3, s.begin() + 3 + static_cast<long>(I.ndof), I.u.begin());
   std::copy(s.begin() + 3 + static_cast<long>(I.ndof),
             s.begin() + 3 + 2 * static_cast<long>(I.ndof), I.v.begin());
   I.t = s[1];
-  if (sameSave && I.stepsSinceSave == 1) {
-    check(TSRollBack(I.ts), "TSRollBack");  // keeps the step's starting acceleration
-  } else {
-    // Another state (a checkpoint's): the saved acceleration goes where
-    // TSALPHA2 takes the next step's starting one from, so the steps go on
-    // as they would have; without one, the integrator restarts there.
-    if (std::isfinite(s[0])) I.saveSerial = std::max(I.saveSerial, s[0]);
-    Impl::fromStd(I.u, I.X);
-    Impl::fromStd(I.v, I.V);
-    check(TSSetTime(I.ts, I.t), "TSSetTime");
-    check(TS2SetSolution(I.ts, I.X, I.V), "TS2SetSolution");
-    if (!(s[2] == 0.0 && loadAlpha2Acceleration(I.ts, I.ndof, s.data() + 3 + 2 * I.ndof)))
-      check(TSRestartStep(I.ts), "TSRestartStep");
-  }
-  I.stepsSinceSave = 0;
+  // The saved acceleration goes where TSALPHA2 takes the next step's
+  // starting one from, so the steps go on as they would have; without
+  // one, the integrator restarts there.
+  Impl::fromStd(I.u, I.X);
+  Impl::fromStd(I.v, I.V);
+  check(TSSetTime(I.ts, I.t), "TSSetTime");
+  check(TS2SetSolution(I.ts, I.X, I.V), "TS2SetSolution");
+  if (!(s[2] == 0.0 && loadAlpha2Acceleration(I.ts, I.ndof, s.data() + 3 + 2 * I.ndof)))
+    check(TSRestartStep(I.ts), "TSRestartStep");
 }
 
 double ElasticSolid::bytesPerElement() const {

@@ -28,7 +28,7 @@ struct FluidParams {
   SoundSpeedSpec sound;    ///< exactly one member set
   double viscosity = 0.0;  ///< dynamic viscosity [Pa s] (MAT_NULL role)
   double q1 = 0.1;         ///< quadratic artificial-viscosity coefficient
-  double q2 = 1e-12;       ///< linear artificial-viscosity coefficient (0 is 0)
+  double q2 = 0.02;        ///< linear artificial-viscosity coefficient (0 is 0); the paper's: 1e-12
   /// Factor on the artificial viscosity (6)-(7) of pairs of a fluid and a
   /// boundary (wall, gate, structure) particle: 1 = as between fluid
   /// particles (the paper), 0 = none (walls then act through pressure and
@@ -48,7 +48,7 @@ struct NumericsParams {
   /// delta of the density diffusion term (Molteni & Colagrossi 2009, with
   /// the hydrostatic part removed as in Fourtakas et al. 2019) added to
   /// the continuity equation of fluid particles; 0 = off (the paper).
-  double density_diffusion = 0.0;
+  double density_diffusion = 0.1;
   /// Wall and structure particles: dynamic (density from the continuity
   /// equation, the paper's) or modified dynamic (mDBC, English et al. 2022:
   /// density extrapolated from the fluid at each particle's ghost node).
@@ -183,6 +183,16 @@ const std::vector<ParamRange>& paramRanges();
 std::string_view paramReason(std::string_view key);
 /// The range of `key`; throws sph::Error for a key the table lacks.
 const Range& paramRange(std::string_view key);
+
+/// The numerics presets. The parameter structs' defaults are the
+/// recommended setup (docs/method.md: q1 = 0.1, q2 = 0.02, density
+/// diffusion 0.1, Shepard every 30 steps, h = 1.3 dp, cubic spline, the
+/// dynamic boundary), which every shipped validation case runs; the seed
+/// paper's differs in two: no linear artificial viscosity (q2 = 1e-12) and
+/// no density diffusion. A case file selects one with [numerics] setup.
+enum class Setup { Recommended, Paper };
+/// Sets the numerics keys the presets differ in (q2, density_diffusion).
+void applySetup(CaseParams& p, Setup s);
 
 /// Checks ranges (paramRanges()) and consistency; throws sph::Error naming
 /// the parameter.
