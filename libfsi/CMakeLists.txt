@@ -6,22 +6,26 @@ set(FSI_SOURCES
   src/RigidStructure.cpp
   src/BodyParticles.cpp
   src/Coupler.cpp
+  src/CouplerState.cpp
   src/io/LoadsH5.cpp
   src/io/StateBag.cpp
   src/solid/Element.cpp
-  src/solid/SolidMesh.cpp
+  src/mesh/SolidMesh.cpp
   src/solid/ElasticSolid.cpp
+  src/solid/SolidResults.cpp
   src/solid/Alpha2State.cpp
   src/solid/NewtonFailure.cpp
   src/ElasticStructure.cpp
   src/io/SolidFrames.cpp
-  src/external/SurfaceMesh.cpp
+  src/mesh/SurfaceMesh.cpp
   src/external/ExternalStructure.cpp
-  src/loads/StructuralMesh.cpp
+  src/mesh/StructuralMesh.cpp
   src/loads/NodalLoads.cpp
   src/Validate.cpp
   src/case/CaseFile.cpp
+  src/case/CaseStructures.cpp
   src/case/CaseSchema.cpp
+  src/case/CaseSchemaStructures.cpp
   src/case/CaseSchemaDoc.cpp
   src/case/SolidSection.cpp
   src/case/TomlReader.cpp
@@ -41,7 +45,8 @@ set_source_files_properties(src/run/Driver.cpp PROPERTIES
 # 105593); the element code itself is warning-clean.
 set(FSI_PRIVATE_DEPS OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus PkgConfig::PETSc PkgConfig::HDF5 MPI::MPI_CXX Eigen3::Eigen
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-set_source_files_properties(src/solid/Element.cpp src/solid/ElasticSolid.cpp src/Coupler.cpp
+set_source_files_properties(src/solid/Element.cpp src/solid/ElasticSolid.cpp
+  src/solid/SolidResults.cpp src/Coupler.cpp
   src/api/Participant.cpp
   PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 

@@ -8,6 +8,7 @@ set(SPH_SOURCES
   src/Geometry.cpp
   src/NeighborGrid.cpp
   src/Simulation.cpp
+  src/SimulationState.cpp
   src/PairPassesDispatch.cpp
   src/BoundaryModel.cpp
   src/Ordering.cpp

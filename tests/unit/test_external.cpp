@@ -11,7 +11,7 @@
 #include <random>
 
 #include "../../libfsi/src/external/ExternalStructure.hpp"
-#include "../../libfsi/src/external/SurfaceMesh.hpp"
+#include "../../libfsi/src/mesh/SurfaceMesh.hpp"
 
 namespace {
 

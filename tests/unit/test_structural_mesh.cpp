@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "../../libfsi/src/external/SurfaceMesh.hpp"
+#include "../../libfsi/src/mesh/SurfaceMesh.hpp"
 
 namespace {
 

@@ -24,41 +24,15 @@
 #include <vector>
 
 #include "SolidSection.hpp"
-#include "TomlReader.hpp"
 
 #if !TOML_EXCEPTIONS
 #error "CaseFile.cpp needs toml++ with exceptions enabled"
 #endif
 
+#include "CaseReader.hpp"
+
 namespace fsi {
-namespace {
-
-class Reader : TomlReader {
- public:
-  explicit Reader(const std::string& file) : TomlReader(file) {}
-  Case read(const toml::table& top);
-
- private:
-  void readCase(const Table& top, sph::CaseParams& p);
-  void readFluid(const Table& top, sph::FluidParams& f) const;
-  void readNumerics(const Table& top, sph::NumericsParams& n) const;
-  void readPhysics(const Table& top, sph::CaseParams& p) const;
-  void readFluidBlocks(const Table& top, sph::CaseParams& p) const;
-  void readWalls(const Table& top, sph::CaseParams& p) const;
-  void readGates(const Table& top, sph::CaseParams& p) const;
-  void readDomain(const Table& top, sph::CaseParams& p) const;
-  void readOutput(const Table& top, sph::OutputParams& o) const;
-  void readProbes(const Table& top, sph::CaseParams& p) const;
-  void readBodies(const Table& top, Case& c) const;
-  void readPetsc(const Table& top, Case& c) const;
-  void readRun(const Table& top, Case& c) const;
-  void readLoadMeshes(const Table& top, Case& c) const;
-  void checkCase(const Table& top, Case& c) const;
-  toml::source_position positionOf(const Table& top, const std::string& key) const;
-  bool paper_ = false;  ///< [numerics] setup = "paper"
-  /// The DOF named by key `key` of `t` ("x", "y", "z", "rx", "ry", "rz").
-  std::size_t dofIndex(const Table& t, std::string_view key, const toml::node& n) const;
-};
+namespace caseread {
 
 // ---------------------------------------------------------------------------
 
@@ -305,136 +279,6 @@ void Reader::readProbes(const Table& top, sph::CaseParams& p) const {
   }
 }
 
-std::size_t Reader::dofIndex(const Table& t, std::string_view key, const toml::node& n) const {
-  const auto& names = schema::kDofNames;
-  const auto* s = n.as_string();
-  if (s == nullptr) wrongType(n, t.keyOf(key), "a string");
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    if (names[k] != s->get()) continue;
-    if (dim_ == 2 && (k == 2 || k == 3 || k == 4))
-      failKey(n, t.keyOf(key),
-              fmt::format("\"{}\" is not a degree of freedom in 2D (x, y, rz)", s->get()));
-    return k;
-  }
-  failKey(n, t.keyOf(key),
-          fmt::format("must be one of \"x\", \"y\", \"z\", \"rx\", \"ry\", \"rz\", got \"{}\"",
-                      escaped(s->get())));
-}
-
-void Reader::readBodies(const Table& top, Case& c) const {
-  for (const Table& t : entries(top, "body")) {
-    checkKeys(t);
-    fsi::BodySpec b;
-    std::vector<std::string> taken;
-    for (const auto& other : c.bodies) taken.push_back(other.name);
-    b.name = uniqueName(t, "names the loads file loads/<name>.csv", taken, "body name");
-    const auto shape = choice(t, "shape");
-    if (!shape) missing(t, "shape", "\"box\" or \"cylinder\"");
-    if (*shape == 0) {
-      b.shape = fsi::BodySpec::Shape::Box;
-      b.box = box(t);
-      for (const char* k : {"centre", "radius", "length", "axis"})
-        forbid(t, k, "only allowed when shape = \"cylinder\"");
-    } else {
-      b.shape = fsi::BodySpec::Shape::Cylinder;
-      for (const char* k : {"min", "max"}) forbid(t, k, "only allowed when shape = \"box\"");
-      b.centre = requiredVector(t, "centre", static_cast<std::size_t>(dim_), perDimension(),
-                                "centre of the cylinder [m]");
-      b.radius = requiredNumber(t, "radius", "radius of the cylinder [m]");
-      if (dim_ == 3) {
-        b.length = requiredNumber(t, "length", "length of the cylinder [m]");
-        b.axis = static_cast<int>(choiceOr(t, "axis"));
-      } else {
-        forbid(t, "length", "not allowed in 2D (the cylinder is a disc)");
-        forbid(t, "axis", "not allowed in 2D (the cylinder is a disc)");
-      }
-    }
-    const auto density = number(t, "density");
-    const auto mass = number(t, "mass");
-    if (density && mass) failKey(*t.get("mass"), t.keyOf("mass"), "give density or mass, not both");
-    if (!density && !mass) missing(t, "density", "or mass: the body's mass follows from it");
-    if (density) b.density = *density;
-    if (mass) b.mass = *mass;
-    b.layers = integerOr(t, "layers");
-    b.substeps = integerOr(t, "substeps");
-    if (const toml::node* f = t.get("fixed")) {
-      const auto* arr = f->as_array();
-      if (arr == nullptr) wrongType(*f, t.keyOf("fixed"), "an array");
-      for (const toml::node& e : *arr) b.dofs[dofIndex(t, "fixed", e)].mode = fsi::Dof::Mode::Fixed;
-    }
-    for (const Table& s : entries(t, "spring")) {
-      checkKeys(s);
-      const toml::node* d = s.get("dof");
-      if (d == nullptr) missing(s, "dof", "which degree of freedom the spring acts on");
-      fsi::Dof& dof = b.dofs[dofIndex(s, "dof", *d)];
-      dof.mode = fsi::Dof::Mode::Spring;
-      dof.stiffness = requiredNumber(s, "stiffness", "[N/m] or [N m/rad]");
-      dof.damping = numberOr(s, "damping");
-    }
-    for (const Table& s : entries(t, "prescribed")) {
-      checkKeys(s);
-      const toml::node* d = s.get("dof");
-      if (d == nullptr) missing(s, "dof", "which degree of freedom follows the law");
-      fsi::Dof& dof = b.dofs[dofIndex(s, "dof", *d)];
-      dof.mode = fsi::Dof::Mode::Prescribed;
-      dof.law.velocity = numberOr(s, "velocity");
-      dof.law.amplitude = numberOr(s, "amplitude");
-      dof.law.frequency = numberOr(s, "frequency");
-      dof.law.phase = numberOr(s, "phase");
-    }
-    c.bodies.push_back(b);
-  }
-}
-
-void Reader::readLoadMeshes(const Table& top, Case& c) const {
-  for (const Table& t : entries(top, "load_mesh")) {
-    checkKeys(t);
-    LoadMeshSpec m;
-    std::vector<std::string> taken;
-    for (const auto& other : c.load_meshes) taken.push_back(other.name);
-    m.name = uniqueName(t, "names the history loads/<name>_nodal.csv", taken, "load mesh name");
-    const auto body = string(t, "body");
-    if (!body) missing(t, "body", "the [[body]] whose loads the mesh receives");
-    std::string names;
-    m.body = c.bodies.size();
-    for (std::size_t k = 0; k < c.bodies.size(); ++k) {
-      if (c.bodies[k].name == *body) m.body = k;
-      names += (k ? ", " : "") + c.bodies[k].name;
-    }
-    if (m.body == c.bodies.size())
-      failKey(*t.get("body"), t.keyOf("body"),
-              fmt::format("no [[body]] is named \"{}\" ({})", escaped(*body),
-                          names.empty() ? "the case has none" : "bodies: " + names));
-    const auto file = string(t, "mesh");
-    if (!file) missing(t, "mesh", "the structural mesh file (.inp or .msh)");
-    std::filesystem::path path(*file);
-    if (path.is_relative()) path = std::filesystem::path(file_).parent_path() / path;
-    try {
-      m.mesh = fsi::readStructuralMesh(path.string(), dim_);
-    } catch (const fsi::Error& e) {
-      failKey(*t.get("mesh"), t.keyOf("mesh"), e.what());
-    }
-    c.load_meshes.push_back(std::move(m));
-  }
-}
-
-void Reader::readPetsc(const Table& top, Case& c) const {
-  const Table t = subTable(top, "petsc");
-  checkKeys(t);
-  c.petsc_options = string(t, "options").value_or("");
-}
-
-void Reader::readRun(const Table& top, Case& c) const {
-  const Table t = subTable(top, "run");
-  checkKeys(t);
-  RunSpec& r = c.run;
-  r.checkpoint_steps = integer(t, "checkpoint_steps").value_or(r.checkpoint_steps);
-  r.checkpoint_seconds = numberOr(t, "checkpoint_seconds");
-  r.checkpoints_kept = integerOr(t, "checkpoints_kept");
-  r.min_dt_ratio = numberOr(t, "min_dt_ratio");
-  r.max_lost_fraction = numberOr(t, "max_lost_fraction");
-}
-
 Case Reader::read(const toml::table& top_table) {
   const Table top{&top_table, "", "top level", ""};
   checkKeys(top);
@@ -505,7 +349,9 @@ toml::source_position Reader::positionOf(const Table& top, const std::string& ke
   return start;
 }
 
-}  // namespace
+}  // namespace caseread
+
+using caseread::Reader;
 
 Case parseFullCase(std::string_view text, const std::string& source) {
   toml::table top;

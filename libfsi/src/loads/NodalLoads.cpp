@@ -4,7 +4,7 @@
 #include <iomanip>
 #include <map>
 
-#include "../external/SurfaceMesh.hpp"
+#include "../mesh/SurfaceMesh.hpp"
 
 namespace fsi {
 

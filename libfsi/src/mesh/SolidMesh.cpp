@@ -8,8 +8,8 @@
 #include <map>
 #include <sstream>
 
-#include "../loads/GmshCheck.hpp"
 #include "../petsc/Petsc.hpp"
+#include "GmshCheck.hpp"
 
 namespace fsi {
 
