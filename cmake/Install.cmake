@@ -11,7 +11,8 @@ install(TARGETS sphfsi_sph sphfsi_fsi EXPORT sphfsiTargets
 install(TARGETS sphfsi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The fluid library's headers (all public), and the coupler API's only.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/libsph/include/sph
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  PATTERN detail EXCLUDE)  # the test hooks (sph/io/detail/FaultHooks.hpp) stay in the project
 install(FILES
   ${PROJECT_SOURCE_DIR}/libfsi/include/fsi/Participant.hpp
   ${PROJECT_SOURCE_DIR}/libfsi/include/fsi/Error.hpp

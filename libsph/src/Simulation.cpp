@@ -10,6 +10,7 @@
 #include <sph/Simulation.hpp>
 #include <sph/Viscosity.hpp>
 #include <sph/io/WriteGuard.hpp>
+#include <sph/io/detail/FaultHooks.hpp>
 #include <string>
 #include <type_traits>
 
@@ -342,7 +343,7 @@ void Simulation<D>::endStep() {
   // 6. The Shepard filter every N steps.
   const int every = params_.numerics.shepard_every;
   if (every > 0 && nsteps_ % every == 0) applyShepardFilter();
-  if (nsteps_ == io::faultNanStep())  // a test hook (sph/io/WriteGuard.hpp)
+  if (nsteps_ == io::faultNanStep())  // a test hook (sph/io/detail/FaultHooks.hpp)
     for (std::size_t i = 0; i < m; ++i)
       if (pts_.isFluid(i)) {
         pts_.v[0][i] = std::numeric_limits<double>::quiet_NaN();

@@ -25,6 +25,15 @@ test -f "$prefix/include/fsi/Participant.hpp" -a -f "$prefix/include/fsi/fsi.h" 
 if grep -lE '#include *<(petsc|vtk|Eigen|toml)' -r "$prefix/include"; then
   echo "FAIL: an installed header includes a private dependency"; exit 1
 fi
+# The test hooks (SPHFSI_FAULT_*) are not part of the installed API, and
+# every installed header compiles on its own.
+if grep -lr "SPHFSI_FAULT\|detail/FaultHooks" "$prefix/include"; then
+  echo "FAIL: an installed header holds a test hook"; exit 1
+fi
+for h in $(cd "$prefix/include" && find . -name '*.hpp'); do
+  echo "#include <${h#./}>" | c++ -std=c++20 -fsyntax-only -x c++ -I"$prefix/include" - \
+    || { echo "FAIL: $h does not compile on its own"; exit 1; }
+done
 
 step "CMake project: the examples, and the Fortran error checks"
 cp -r "$src/examples" "$work/examples"

@@ -226,6 +226,27 @@ TEST(Restart, SigtermAndSigintWriteACheckpointAndStop) {
   }
 }
 
+// The sidecar export-loads finds a load history by (loads/<name>_nodal.mesh,
+// the mesh's path) is an output like any other: a disk that will not take
+// it stops the run at the start (exit 8, naming the file) instead of
+// leaving a history that export-loads cannot find.
+TEST(Restart, ALoadMeshSidecarThatCannotBeWrittenStopsTheRun) {
+  std::string text = slurp(sphtest::sourcePath("tests/data/loaded_plate2d.toml"));
+  for (std::size_t k = text.find("mesh = \"plate2d.inp\""); k != std::string::npos;
+       k = text.find("mesh = \"plate2d.inp\"", k + 1))
+    text.replace(k, 20, "mesh = \"" + sphtest::sourcePath("tests/data/plate2d.inp") + "\"");
+  const fs::path c = fs::path(::testing::TempDir()) / "sphfsi_restart_sidecar.toml";
+  std::ofstream(c) << text;
+  const fs::path out = outDir("sidecar"), log = out.string() + ".log";
+  EXPECT_EQ(runSphfsi({"run", c.string(), "-o", out.string()}, log,
+                      {"SPHFSI_FAULT_WRITE_MATCHING=_nodal.mesh"}),
+            8)
+      << slurp(log);
+  EXPECT_NE(slurp(log).find("cannot write " + (out / "loads" / "plate_fe_nodal.mesh").string()),
+            std::string::npos)
+      << slurp(log);
+}
+
 TEST(Restart, FullDiskDamagesNoEarlierFileAndARestartEndsLikeTheRun) {
   const fs::path c = makeCase("floating_box2d", "box_disk", kBox);
   const fs::path ref = outDir("disk_ref"), out = outDir("disk_full");

@@ -3,6 +3,7 @@
 #include <fsi/Error.hpp>
 #include <fsi/LoadsH5.hpp>
 #include <sph/io/WriteGuard.hpp>
+#include <sph/io/detail/FaultHooks.hpp>
 
 namespace fsi {
 

@@ -11,6 +11,7 @@
 #include <fsi/Error.hpp>
 #include <fsi/SolidFrames.hpp>
 #include <sph/io/WriteGuard.hpp>
+#include <sph/io/detail/FaultHooks.hpp>
 
 namespace fsi {
 

@@ -7,6 +7,7 @@
 #include <fsi/Error.hpp>
 #include <fsi/StateBag.hpp>
 #include <sph/io/WriteGuard.hpp>
+#include <sph/io/detail/FaultHooks.hpp>
 
 namespace fsi {
 

@@ -7,6 +7,7 @@
 #include <fsi/SolidFrames.hpp>
 #include <sph/Probes.hpp>
 #include <sph/io/WriteGuard.hpp>
+#include <sph/io/detail/FaultHooks.hpp>
 
 namespace fsi::run {
 

@@ -5,6 +5,7 @@
 #include <sph/Error.hpp>
 #include <sph/io/CsvWriter.hpp>
 #include <sph/io/WriteGuard.hpp>
+#include <sph/io/detail/FaultHooks.hpp>
 
 namespace sph::io {
 

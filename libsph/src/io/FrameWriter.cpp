@@ -16,6 +16,7 @@
 #include <sph/Error.hpp>
 #include <sph/io/FrameWriter.hpp>
 #include <sph/io/WriteGuard.hpp>
+#include <sph/io/detail/FaultHooks.hpp>
 
 namespace sph::io {
 

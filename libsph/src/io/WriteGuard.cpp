@@ -2,6 +2,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <sph/io/WriteGuard.hpp>
+#include <sph/io/detail/FaultHooks.hpp>
 
 namespace sph::io {
 
@@ -16,6 +17,14 @@ long envCount(const char* name) {
 }  // namespace
 
 void beforeWrite(const std::filesystem::path& path) {
+  static const char* const matching = [] {
+    const char* m = std::getenv("SPHFSI_FAULT_WRITE_MATCHING");
+    return m != nullptr && *m != '\0' ? m : nullptr;
+  }();
+  if (matching != nullptr && path.string().find(matching) != std::string::npos) {
+    errno = ENOSPC;
+    throwWriteError(path, "injected by SPHFSI_FAULT_WRITE_MATCHING");
+  }
   static const long allowed = envCount("SPHFSI_FAULT_WRITES_AFTER");
   static long done = 0;
   if (allowed < 0) return;
