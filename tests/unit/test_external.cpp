@@ -65,6 +65,97 @@ TEST(SurfaceMesh, RejectsOpenUnknownAndDegenerateMeshes) {
   EXPECT_NEAR(box3(1, 2, 3, true).volume(), 6.0, 1e-14);
 }
 
+// The loads' map onto the wetted facet only: random forces at the lattice
+// points of a 2D rectangle and a 3D box keep their total force and their
+// moment about the origin on the nodes, and each point's load lands on its
+// nearest facet's nodes alone.
+TEST(SurfaceMesh, FacetLoadsKeepForceAndMomentOnTheFacetsNodes) {
+  for (int dim : {2, 3}) {
+    const fsi::SurfaceMesh m = dim == 2 ? rectangle(0, 0, 1, 0.3) : box3(1, 0.3, 0.4);
+    std::vector<Vec3> pts, ghosts;
+    m.latticePoints(0.05, 3, pts, ghosts);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::vector<Vec3> nodal(m.nodes().size(), Vec3{});
+    Vec3 F{}, M{}, Fn{}, Mn{};
+    for (const Vec3& x : pts) {
+      std::size_t f = 0;
+      m.nearest(x, f);
+      const fsi::FacetLoadTie t = m.facetLoadTie(f, x);
+      const Vec3 force{u(rng), u(rng), dim == 3 ? u(rng) : 0.0};
+      std::vector<Vec3> one(m.nodes().size(), Vec3{});
+      fsi::SurfaceMesh::addLoad(t, force, one);
+      for (std::size_t a = 0; a < one.size(); ++a) {
+        bool onFacet = false;
+        for (int j = 0; j < dim; ++j) onFacet = onFacet || m.facet(f)[j] == a;
+        if (!onFacet) {
+          ASSERT_EQ(one[a], (Vec3{})) << "node " << a << " off the facet";
+        }
+        for (int d = 0; d < 3; ++d) nodal[a][d] += one[a][d];
+      }
+      for (int d = 0; d < 3; ++d) F[d] += force[d];
+      M[0] += x[1] * force[2] - x[2] * force[1];
+      M[1] += x[2] * force[0] - x[0] * force[2];
+      M[2] += x[0] * force[1] - x[1] * force[0];
+    }
+    for (std::size_t a = 0; a < nodal.size(); ++a) {
+      const Vec3& x = m.nodes()[a];
+      const Vec3& f = nodal[a];
+      for (int d = 0; d < 3; ++d) Fn[d] += f[d];
+      Mn[0] += x[1] * f[2] - x[2] * f[1];
+      Mn[1] += x[2] * f[0] - x[0] * f[2];
+      Mn[2] += x[0] * f[1] - x[1] * f[0];
+    }
+    // Round-off: each point's weights and couple forces are O(1) (the
+    // projection lies on its facet, the couple arm is at most 3 dp), summed
+    // over the points.
+    const double tol = 100.0 * static_cast<double>(pts.size()) * 2.2e-16;
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_NEAR(Fn[d], F[d], tol) << "dim " << dim;
+      EXPECT_NEAR(Mn[d], M[d], tol) << "dim " << dim;
+    }
+  }
+}
+
+// A thin plate (2 cm, 4 particles thick) carries a pressure on its top
+// face only: its interface's nodal forces keep the total, and none reaches
+// the dry bottom face's nodes (the affine tie to the facet's apex, which is
+// the motion's map, put about 16 % of the wet face's load there).
+TEST(ExternalStructure, AThinPlatesDryFaceGetsNoneOfTheWetFacesLoad) {
+  // 21 nodes along the top face, 21 along the bottom, anticlockwise.
+  std::vector<Vec3> nodes;
+  for (int i = 0; i <= 20; ++i) nodes.push_back({0.01 * i, 0.0, 0.0});
+  for (int i = 20; i >= 0; --i) nodes.push_back({0.01 * i, 0.02, 0.0});
+  std::vector<std::array<std::size_t, 3>> facets;
+  for (std::size_t k = 0; k < nodes.size(); ++k) facets.push_back({k, (k + 1) % nodes.size(), 0});
+  fsi::ExternalStructure plate("plate", fsi::SurfaceMesh(2, nodes, facets, "plate"), 0.005, 3);
+  fsi::InterfaceLoads L;
+  double total = 0.0;
+  const auto& pts = plate.referencePoints();
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    // The water's pressure on the particles of the top layer away from the
+    // ends (their nearest facet is the top face).
+    if (pts[k][1] < 0.0175 || pts[k][0] < 0.02 || pts[k][0] > 0.18) continue;
+    L.point.push_back(k);
+    L.position.push_back(pts[k]);
+    L.pressure.push_back({0.0, -1.0, 0.0});
+    L.viscous.push_back({0.0, 0.0, 0.0});
+    total += 1.0;
+  }
+  ASSERT_GT(total, 10.0);
+  plate.setLoads(L);
+  const std::vector<Vec3>& f = plate.nodalForces();
+  double top = 0.0;
+  for (std::size_t a = 0; a < f.size(); ++a) {
+    if (nodes[a][1] == 0.0) {
+      EXPECT_EQ(f[a][1], 0.0) << "bottom node " << a;  // dry: nothing
+    } else {
+      top += f[a][1];
+    }
+  }
+  EXPECT_NEAR(top, -total, 1e-12 * total);
+}
+
 TEST(SurfaceMesh, InsideByWindingNumber) {
   const fsi::SurfaceMesh r = rectangle(0, 0, 2, 1);
   EXPECT_TRUE(r.inside({1.0, 0.5, 0}));

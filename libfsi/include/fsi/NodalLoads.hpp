@@ -4,12 +4,13 @@
 /// mesh of it (StructuralMesh: held fixed, or riding with the body), for
 /// another structural code, and their export as a CalculiX input fragment.
 ///
-/// Each interface particle of the body is tied affinely to nodes of the
-/// mesh's boundary surface (SurfaceMesh: its nearest facet's nodes and one
-/// node on the inner side), in the reference configuration. A particle's
-/// force goes to those nodes with the tie's weights, so the nodal forces
-/// sum to the fluid's force on the body and their moment about any point
-/// is the fluid's moment, to round-off. Forces are in the body's axes (the
+/// Each interface particle of the body is tied to the nodes of its nearest
+/// facet of the mesh's boundary surface, in the reference configuration
+/// (SurfaceMesh's FacetLoadTie: the force at the particle's projection on
+/// the facet, plus the couple of that move as normal forces on the same
+/// nodes), so the nodal forces sum to the fluid's force on the body and
+/// their moment about any point is the fluid's moment, to round-off, and
+/// only the wetted facets' nodes receive loads. Forces are in the body's axes (the
 /// world's at t = 0; the same for a fixed body), on the reference mesh,
 /// and averaged over each output interval like the body's loads file.
 #include <array>
@@ -21,6 +22,8 @@
 #include <vector>
 
 namespace fsi {
+
+struct FacetLoadTie;  // libfsi/src/mesh/SurfaceMesh.hpp
 
 class NodalLoads {
  public:
@@ -50,15 +53,11 @@ class NodalLoads {
   void setSums(const std::vector<double>& s);
 
  private:
-  struct Tie {
-    std::array<std::size_t, 4> node{};  ///< positions in nodes_
-    std::array<double, 4> weight{};
-    int count = 0;
-  };
   int dim_;
   std::vector<std::size_t> nodes_;
-  std::vector<Tie> ties_;  ///< per interface point
+  std::vector<FacetLoadTie> ties_;  ///< per interface point (nodes by their place in nodes_)
   std::vector<double> impulse_;
+  std::vector<Vec3> scratch_;  ///< one step's nodal forces
   std::array<double, 6> totalImpulse_{};
   double span_ = 0.0;
 };

@@ -47,14 +47,7 @@ NodalLoads::NodalLoads(const StructuralMesh& mesh, const std::vector<Vec3>& poin
                   std::to_string(x[1]) + ", " + std::to_string(x[2]) + ") is " +
                   std::to_string(d / dp) + " dp from the surface of " + mesh.path +
                   ": the mesh is not the body's (same place, same units?)");
-    const AffineTie t = surface.tie(f, x);
-    Tie tie;
-    tie.count = t.count;
-    for (int j = 0; j < t.count; ++j) {
-      tie.node[static_cast<std::size_t>(j)] = t.node[static_cast<std::size_t>(j)];
-      tie.weight[static_cast<std::size_t>(j)] = t.weight[static_cast<std::size_t>(j)];
-    }
-    ties_.push_back(tie);
+    ties_.push_back(surface.facetLoadTie(f, x));
   }
   impulse_.assign(nodes_.size() * static_cast<std::size_t>(dim_), 0.0);
 }
@@ -65,17 +58,15 @@ NodalLoads::NodalLoads(NodalLoads&&) noexcept = default;
 void NodalLoads::add(const InterfaceLoads& loads, const BodyLoads& total,
                      const std::array<double, 4>& q, double dt) {
   const std::size_t D = static_cast<std::size_t>(dim_);
+  std::vector<Vec3>& nodal = scratch_;
+  nodal.assign(nodes_.size(), Vec3{});
   for (std::size_t i = 0; i < loads.size(); ++i) {
     Vec3 f{};
     for (int d = 0; d < 3; ++d) f[d] = loads.pressure[i][d] + loads.viscous[i][d];
-    const Vec3 fb = toBody(q, f);
-    const Tie& t = ties_[loads.point[i]];
-    for (int j = 0; j < t.count; ++j) {
-      const std::size_t a = t.node[static_cast<std::size_t>(j)];
-      for (std::size_t d = 0; d < D; ++d)
-        impulse_[a * D + d] += dt * t.weight[static_cast<std::size_t>(j)] * fb[d];
-    }
+    SurfaceMesh::addLoad(ties_[loads.point[i]], toBody(q, f), nodal);
   }
+  for (std::size_t a = 0; a < nodal.size(); ++a)
+    for (std::size_t d = 0; d < D; ++d) impulse_[a * D + d] += dt * nodal[a][d];
   const Vec3 F = toBody(q, total.force), M = toBody(q, total.moment);
   for (int d = 0; d < 3; ++d) {
     totalImpulse_[static_cast<std::size_t>(d)] += dt * F[d];

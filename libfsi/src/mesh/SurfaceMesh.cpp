@@ -190,6 +190,64 @@ AffineTie SurfaceMesh::tie(std::size_t facet, const Vec3& x) const {
   return t;
 }
 
+FacetLoadTie SurfaceMesh::facetLoadTie(std::size_t facet, const Vec3& x) const {
+  const auto& fa = facets_[facet];
+  FacetLoadTie t;
+  t.count = dim_;
+  for (int j = 0; j < dim_; ++j)
+    t.node[static_cast<std::size_t>(j)] = fa[static_cast<std::size_t>(j)];
+  const Vec3& x0 = nodes_[fa[0]];
+  const Vec3 s = sub(x, x0);
+  if (dim_ == 2) {
+    const Vec3 e = sub(nodes_[fa[1]], x0);
+    const double L = std::sqrt(dot(e, e));
+    const Vec3 tg = scale(e, 1.0 / L);
+    t.n = {-tg[1], tg[0], 0.0};
+    t.d = dot(s, t.n);
+    const double along = dot(s, tg) / L;  // q = x0 + along e
+    t.b = {1.0 - along, along, 0.0};
+    // Forces -c n at x0, c n at x1: moment L c (tg x n)_z = Mz.
+    t.k = 1.0 / (L * (tg[0] * t.n[1] - tg[1] * t.n[0]));
+    return t;
+  }
+  t.r1 = sub(nodes_[fa[1]], x0);
+  t.r2 = sub(nodes_[fa[2]], x0);
+  const Vec3 c = cross(t.r1, t.r2);
+  t.n = scale(c, 1.0 / std::sqrt(dot(c, c)));
+  t.d = dot(s, t.n);
+  const Vec3 q = sub(s, scale(t.n, t.d));  // the projection, from x0
+  const double a11 = dot(t.r1, t.r1), a12 = dot(t.r1, t.r2), a22 = dot(t.r2, t.r2);
+  const double det = a11 * a22 - a12 * a12;
+  t.g11 = a22 / det;
+  t.g12 = -a12 / det;
+  t.g22 = a11 / det;
+  const double p1 = dot(t.r1, q), p2 = dot(t.r2, q);
+  t.b[1] = t.g11 * p1 + t.g12 * p2;
+  t.b[2] = t.g12 * p1 + t.g22 * p2;
+  t.b[0] = 1.0 - t.b[1] - t.b[2];
+  return t;
+}
+
+void SurfaceMesh::addLoad(const FacetLoadTie& t, const Vec3& f, std::vector<Vec3>& nodal) {
+  std::array<double, 3> c{};
+  const Vec3 M = scale(cross(t.n, f), t.d);  // the couple of moving f to the facet
+  if (t.count == 2) {
+    c[1] = t.k * M[2];
+    c[0] = -c[1];
+  } else {
+    const Vec3 w = cross(t.n, M);
+    const double p1 = dot(t.r1, w), p2 = dot(t.r2, w);
+    c[1] = t.g11 * p1 + t.g12 * p2;
+    c[2] = t.g12 * p1 + t.g22 * p2;
+    c[0] = -c[1] - c[2];
+  }
+  for (int j = 0; j < t.count; ++j) {
+    const std::size_t J = static_cast<std::size_t>(j);
+    Vec3& out = nodal[t.node[J]];
+    for (int d = 0; d < 3; ++d) out[d] += t.b[J] * f[d] + c[J] * t.n[d];
+  }
+}
+
 Vec3 SurfaceMesh::apply(const AffineTie& t, const std::vector<Vec3>& field) {
   Vec3 out{};
   for (int j = 0; j < t.count; ++j) {

@@ -28,6 +28,26 @@ struct AffineTie {
   int count = 0;
 };
 
+/// A point's force onto the nodes of one facet only, its wetted facet: the
+/// force moved along the facet's normal to the point's projection q there
+/// and shared by q's barycentric weights b, and the couple of that move,
+/// (x - q) x f, as forces along the normal summing to zero. Force and
+/// moment about any point are kept (to round-off), and no load reaches a
+/// node off the facet (a thin plate's dry face). SurfaceMesh::facetLoadTie
+/// makes one, addLoad() applies it.
+struct FacetLoadTie {
+  std::array<std::size_t, 3> node{};
+  std::array<double, 3> b{};
+  int count = 0;  ///< the facet's nodes: 2 in 2D, 3 in 3D
+  Vec3 n{};       ///< the facet's unit normal
+  double d = 0;   ///< (x - q) . n
+  // The couple's normal forces c_j: 2D, c1 = k Mz, c0 = -c1; 3D, from
+  // c1 r1 + c2 r2 = n x M through the inverse Gram matrix of r1, r2.
+  double k = 0;
+  Vec3 r1{}, r2{};
+  double g11 = 0, g12 = 0, g22 = 0;
+};
+
 class SurfaceMesh {
  public:
   /// nodes: reference positions (z = 0 in 2D); facets: dim node indices
@@ -52,6 +72,10 @@ class SurfaceMesh {
   AffineTie tie(std::size_t facet, const Vec3& x) const;
   /// sum_a w_a field_a for a field of Vec3 per node.
   static Vec3 apply(const AffineTie& t, const std::vector<Vec3>& field);
+  /// The tie of a force at x to the nodes of `facet` (FacetLoadTie).
+  FacetLoadTie facetLoadTie(std::size_t facet, const Vec3& x) const;
+  /// Adds force f at the tie's point to `nodal` (one Vec3 per node).
+  static void addLoad(const FacetLoadTie& t, const Vec3& f, std::vector<Vec3>& nodal);
 
   /// The lattice sites (spacing dp, aligned with the nodes' bounding box,
   /// at half spacings) inside the surface within `layers` spacings of it,
