@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <cstdio>
 #include <fsi/Case.hpp>
 #include <fsi/Error.hpp>
 #include <fsi/LoadsH5.hpp>
@@ -55,8 +57,60 @@ std::string findName(const ExportOptions& opt, const fs::path& loads) {
 
 }  // namespace
 
+/// A complete deck around the loads file `loads` (ccx runs it as it is):
+/// the mesh included, its material, the fixed node sets, one step.
+void writeDeck(const ExportOptions& opt, int dim, const fs::path& loads,
+               const std::vector<double>& times, const fs::path& out) {
+  double E = 0, nu = 0, rho = 0;
+  char tail = 0;
+  if (std::sscanf(opt.material.c_str(), "%lf,%lf,%lf%c", &E, &nu, &rho, &tail) != 3 || !(E > 0.0) ||
+      !(nu >= 0.0 && nu < 0.5) || !(rho > 0.0))
+    fail(
+        fmt::format("--material \"{}\": give E,nu,rho (E > 0 Pa, 0 <= nu < 0.5, rho > 0 "
+                    "kg/m^3), e.g. --material 67.5e9,0.3,2700",
+                    opt.material));
+  if (opt.fix.empty())
+    fail("--fix: name the mesh's node sets held fixed (a deck without them has a free body)");
+  const bool dynamic = opt.deck == "dynamic";
+  // The loads' own time resolution: the history's smallest output interval.
+  double dt = 0.0;
+  for (std::size_t k = 1; k < times.size(); ++k)
+    if (times[k] > times[k - 1] && (dt == 0.0 || times[k] - times[k - 1] < dt))
+      dt = times[k] - times[k - 1];
+  if (dynamic && !(dt > 0.0)) fail("--deck dynamic needs a load history of two rows or more");
+  std::ofstream d(out);
+  if (!d) fail(fmt::format("cannot write {}", out.string()));
+  d << fmt::format(
+      "** sphfsi export-loads: a complete {} deck for ccx, the fluid's loads of run {} on {}\n"
+      "** The loads act at the nodes the mesh's boundary puts them on (the wetted facets'),\n"
+      "** clamped nodes included: a fixed node's load goes to its reaction.\n"
+      "*INCLUDE, INPUT={}\n"
+      "*MATERIAL, NAME=SPHFSI_MATERIAL\n*ELASTIC\n{:.12g}, {:.12g}\n*DENSITY\n{:.12g}\n"
+      "*SOLID SECTION, ELSET=EALL, MATERIAL=SPHFSI_MATERIAL\n{}",
+      opt.deck, opt.run.string(), opt.mesh.string(), fs::absolute(opt.mesh).string(), E, nu, rho,
+      dim == 2 ? "1.\n" : "");
+  d << "*BOUNDARY\n";
+  for (const std::string& set : opt.fix) d << set << ", 1, " << dim << "\n";
+  if (dynamic) {
+    // DIRECT: every increment dt, the history's own (ccx's automatic
+    // stepping would step over an impact without a word).
+    d << fmt::format("*STEP, INC={}\n*DYNAMIC, DIRECT\n{:.12g}, {:.12g}\n",
+                     static_cast<long>(std::ceil(times.back() / dt)) + 10, dt, times.back());
+  } else {
+    d << "*STEP\n*STATIC\n";
+  }
+  d << "*INCLUDE, INPUT=" << fs::absolute(loads).string() << "\n";
+  d << "*NODE FILE\nU\n*EL FILE\nS\n*NODE PRINT, NSET=" << opt.print << "\nU\n*END STEP\n";
+  d.close();
+  if (!d) fail(fmt::format("writing {} failed", out.string()));
+}
+
 void exportLoads(const ExportOptions& opt) {
   if (opt.format != "calculix") fail("--format: only \"calculix\" is written");
+  if (!opt.deck.empty() && opt.deck != "static" && opt.deck != "dynamic")
+    fail(fmt::format("--deck \"{}\": \"static\" or \"dynamic\"", opt.deck));
+  if (opt.deck == "dynamic" && opt.time >= 0.0)
+    fail("--deck dynamic takes the whole history: leave out --time");
   const fs::path loads = opt.run / "loads";
   if (!fs::is_directory(loads))
     fail(fmt::format("{}: no loads/ folder: not the output folder of a run", opt.run.string()));
@@ -93,13 +147,23 @@ void exportLoads(const ExportOptions& opt) {
     times.push_back(r[0]);
     nodal.emplace_back(r.begin() + 7, r.end());
   }
-  const fs::path out = opt.output.empty() ? loads / (name + "_calculix.inp") : opt.output;
+  const bool deck = !opt.deck.empty();
+  const fs::path target =
+      opt.output.empty()
+          ? loads / (name + (deck ? "_" + opt.deck + ".inp" : std::string("_calculix.inp")))
+          : opt.output;
+  // A deck's loads go beside it, the deck itself to the target.
+  const fs::path out =
+      deck ? fs::path(target.parent_path() / (target.stem().string() + "_loads.inp")) : target;
+  // A static deck without --time: the history's last instant.
+  ExportOptions use = opt;
+  if (opt.deck == "static" && use.time < 0.0) use.time = times.back();
   const fs::path tmp = fs::path(out.string() + ".tmp");
   {
     std::ofstream f(tmp);
     if (!f) fail(fmt::format("cannot write {}", tmp.string()));
     try {
-      fsi::writeCalculixLoads(f, dim, ids, times, nodal, opt.time,
+      fsi::writeCalculixLoads(f, dim, ids, times, nodal, use.time,
                               fmt::format("sphfsi export-loads: the fluid's loads on {} from run "
                                           "{} ([[load_mesh]] '{}')",
                                           opt.mesh.string(), opt.run.string(), name));
@@ -110,9 +174,14 @@ void exportLoads(const ExportOptions& opt) {
     if (!f) fail(fmt::format("writing {} failed", tmp.string()));
   }
   fs::rename(tmp, out);
-  fmt::print("export-loads: {} nodes, {} output times{} -> {}\n", ids.size(), times.size(),
-             opt.time >= 0.0 ? fmt::format(" (the one nearest t = {:g} s)", opt.time) : "",
-             out.string());
+  if (deck) {
+    const fs::path tmpDeck = fs::path(target.string() + ".tmp");
+    writeDeck(opt, dim, out, times, tmpDeck);
+    fs::rename(tmpDeck, target);
+  }
+  fmt::print("export-loads: {} nodes, {} output times{} -> {}{}\n", ids.size(), times.size(),
+             use.time >= 0.0 ? fmt::format(" (the one nearest t = {:g} s)", use.time) : "",
+             out.string(), deck ? fmt::format(", deck {}", target.string()) : std::string());
 }
 
 }  // namespace sphfsi::app

@@ -4,6 +4,7 @@
 /// loads/<name>_nodal.h5) as a CalculiX input fragment.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace sphfsi::app {
 
@@ -14,6 +15,14 @@ struct ExportOptions {
   std::string name;              ///< the [[load_mesh]]; empty: found from the mesh
   double time = -1.0;            ///< >= 0: one instant (plain *CLOAD); else the history
   std::filesystem::path output;  ///< empty: RUN/loads/<name>_calculix.inp
+  /// A complete deck instead of a fragment: "static" (a *STATIC step, the
+  /// loads of one instant, --time, or the history's end) or "dynamic"
+  /// (*DYNAMIC, DIRECT at the history's output interval, its loads as
+  /// amplitudes), the loads in <output>_loads.inp beside it; "" the fragment.
+  std::string deck;
+  std::string material;          ///< deck: "E,nu,rho" [Pa, -, kg/m^3]
+  std::vector<std::string> fix;  ///< deck: node sets of the mesh held fixed
+  std::string print = "NALL";    ///< deck: the node set whose displacement goes to the .dat
 };
 
 /// Writes the fragment (through a temporary file, renamed when complete);

@@ -1,11 +1,13 @@
 // sphfsi: runs a case file end to end.
 //
 //   sphfsi run CASE.toml [--output DIR] [--threads N] [--checkpoint-every STEPS]
-//                        [--checkpoint-wall SECONDS]
+//                        [--checkpoint-wall SECONDS] [--spacing DP] [--end-time T]
+//                        [--max-steps N]
 //   sphfsi restart CHECKPOINT.h5|RUN_DIR [--case CASE.toml] [--threads N]
-//   sphfsi check CASE.toml
+//   sphfsi check CASE.toml          (builds the whole set-up, writes nothing)
 //   sphfsi bench CASE.toml [--steps N] [--repeat R] [--threads 1,2] [--spacing DP ...]
 //   sphfsi export-loads RUN --mesh MESH --format calculix [--time T] [--name N] [-o FILE]
+//                      [--deck static|dynamic --material E,nu,rho --fix SET,... [--print SET]]
 //
 // Exit codes: 0 success, 1 command-line error, 2 bad case file or
 // checkpoint, 3 run failed otherwise, 4 a NaN or infinite value, 5
@@ -169,6 +171,17 @@ int main(int argc, char** argv) {
                    "one output time, as plain *CLOAD for a static step (default: the whole "
                    "history as *AMPLITUDE)")
       ->check(CLI::NonNegativeNumber);
+  exportLoads
+      ->add_option("--deck", exportOpt.deck,
+                   "a complete ccx deck: static (one instant, --time or the end) or dynamic "
+                   "(*DYNAMIC, DIRECT at the history's interval); the loads go beside it")
+      ->check(CLI::IsMember({"static", "dynamic"}));
+  exportLoads->add_option("--material", exportOpt.material,
+                          "the deck's material: E,nu,rho [Pa, -, kg/m^3]");
+  exportLoads->add_option("--fix", exportOpt.fix, "the deck's fixed node sets (the mesh's)")
+      ->delimiter(',');
+  exportLoads->add_option("--print", exportOpt.print,
+                          "the deck's node set printed to the .dat (default NALL)");
   exportLoads->add_option("-o,--output", exportOpt.output,
                           "output file (default RUN/loads/<name>_calculix.inp)");
 

@@ -6,7 +6,7 @@ add_executable(sph_integration_tests
   test_restart.cpp)
 target_include_directories(sph_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(sph_integration_tests PRIVATE
-  sphfsi_options sph::sph fsi::fsi GTest::gtest_main VTK::IOXML VTK::CommonDataModel)
+  sphfsi_options sph::sph fsi::fsi fmt::fmt GTest::gtest_main VTK::IOXML VTK::CommonDataModel)
 target_compile_definitions(sph_integration_tests PRIVATE
   SPHFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPHFSI_EXE="$<TARGET_FILE:sphfsi>")
 add_dependencies(sph_integration_tests sphfsi)

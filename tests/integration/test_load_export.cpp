@@ -5,9 +5,11 @@
 // (Debian's calculix-ccx) runs in a static step, and ccx's deflection under
 // it must be the project's own elastic solver's under the same nodal loads
 // within 5 %.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -24,6 +26,14 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kSource = SPHFSI_SOURCE_DIR;
+/// A file's text ("" when it cannot be read).
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 const double kE = 1e8, kNu = 0.3;   // the plate's material in both solvers
 const std::int64_t kMidNode = 103;  // (0.2, 0.09): mid-span on the mid-plane
 
@@ -183,13 +193,29 @@ TEST_F(LoadExport, CalculixRunsTheExportedDeckAndAgreesWithTheOwnSolver) {
       << step << "*INCLUDE, INPUT=" << (dir / loads).string()
       << "\n*NODE PRINT, NSET=MID\nU\n*END STEP\n";
   };
-  deck("static", "static_loads.inp", "", "*STATIC");
-  // Increments of 0.02 s to the last output time: the amplitudes' value there.
+  // The complete decks sphfsi writes (--deck): static at the last instant,
+  // and the whole history in a dynamic step at its own interval (DIRECT;
+  // the plate's response is not compared: the fluid saw a rigid plate).
+  for (const char* kind : {"static", "dynamic"})
+    ASSERT_EQ(
+        run(exe + " export-loads " + out_.string() + " --mesh " + mesh +
+            " --name plate_fe --format calculix --deck " + kind + " --material " +
+            std::to_string(kE) + "," + std::to_string(kNu) + ",1000 --fix XMIN,XMAX" +
+            " --print MID -o " + (dir / (std::string(kind) + ".inp")).string() + " > /dev/null"),
+        0)
+        << kind;
+  // The dynamic step's increment: the history's finest row interval (its
+  // first, t = 0 to the middle of the first output interval).
+  double finest = INFINITY;
+  for (std::size_t k = 1; k < h.rows.size(); ++k)
+    finest = std::min(finest, h.rows[k][0] - h.rows[k - 1][0]);
+  const std::string dyn = slurp(dir / "dynamic.inp");
+  EXPECT_NE(dyn.find(fmt::format("*DYNAMIC, DIRECT\n{:.12g}, ", finest)), std::string::npos) << dyn;
+  EXPECT_NE(slurp(dir / "static.inp").find("*STATIC\n"), std::string::npos);
+  // The fragment in a hand-made static step, in increments of 0.02 s to
+  // the last output time: the amplitudes' value there.
   deck("history", "history_loads.inp", "0.02, " + std::to_string(tLast) + ", 1e-6, 0.02\n",
        "*STATIC");
-  // And the history in a dynamic step (ccx accepts it; the plate's
-  // response is not compared: the fluid saw a rigid plate).
-  deck("dynamic", "history_loads.inp", "0.001, " + std::to_string(tLast) + "\n", "*DYNAMIC");
   for (const char* job : {"static", "history", "dynamic"})
     ASSERT_EQ(run("cd " + dir.string() + " && ccx -i " + job + " > " + job + ".log 2>&1"), 0)
         << "ccx failed: see " << (dir / (std::string(job) + ".log")).string();
