@@ -59,7 +59,11 @@ def metrics(run):
     uy = [r[header.index("tip_uy")] for r in rows]
     te, xe = reference("antoci_2007_exp_gate_tip_x.csv")
     peak = max(xe)
-    err = [interp(a, t, ux) - b for a, b in zip(te, xe) if a <= 0.36]
+    if t[-1] < 0.36:
+        # interp() would hold the last value over the rest of the window.
+        raise SystemExit(f"{run}: the run ends at t = {t[-1]:.4g} s, before the end of the "
+                         "RMS window (0.36 s): it stopped early (see its log), or its "
+                         "end_time is short; no figures")
     k = max(range(len(ux)), key=lambda i: ux[i])
     return {
         "t": t, "ux": ux, "uy": uy,

@@ -6,6 +6,8 @@ One of
   --motion NAME   RUN/loads/NAME_motion.csv (default columns x, y; and z in 3D)
   --probes        RUN/probes.csv (default: every column)
   --diagnostics   RUN/diagnostics.csv (default: kinetic_energy, max_speed)
+  --solid NAME    RUN/solids/NAME.csv, an elastic solid's energies and probes
+                  (default columns: each probe's <probe>_ux, <probe>_uy[, _uz])
 with --columns A,B,... to choose. Columns of different units go to separate
 panels. Units: forces N in 3D and N/m in 2D, moments N m in 3D and N m/m in
 2D; the dimension comes from --dimension, else from --case, else from the
@@ -18,6 +20,7 @@ python3-matplotlib:
     /usr/bin/python3 scripts/plot_series.py output/floating_box2d --body box --columns Fy
     /usr/bin/python3 scripts/plot_series.py output/floating_box2d --motion box --columns y,wz
     /usr/bin/python3 scripts/plot_series.py output/dambreak2d --probes --case data/cases/dambreak2d.toml
+    /usr/bin/python3 scripts/plot_series.py output/elastic_gate2d --solid gate
 """
 import argparse
 import glob
@@ -51,7 +54,19 @@ def diagnostics_unit(col, dim):
     per_m = "" if dim == 3 else "/m"
     return {"dt": "s", "kinetic_energy": "J" + per_m, "fluid_mass": "kg" + per_m,
             "max_speed": "m/s", "boundary_gap": "m", "lost_fluid": "particles",
-            "lost_boundary": "particles", "penetrations": "steps"}.get(col)
+            "lost_boundary": "particles", "outflow_fluid": "particles",
+            "penetrations": "steps"}.get(col)
+
+
+def solid_unit(col, dim):
+    """Unit of a solids/<solid>.csv column: energies, probe displacements and velocities."""
+    if col.endswith("_energy"):
+        return "J" if dim == 3 else "J/m"
+    if col.endswith(("_ux", "_uy", "_uz")):
+        return "m"
+    if col.endswith(VELOCITY_SUFFIXES):
+        return "m/s"
+    return None
 
 
 def read_case(path):
@@ -121,6 +136,7 @@ def main():
     what.add_argument("--motion", metavar="BODY", help="plot RUN/loads/BODY_motion.csv")
     what.add_argument("--probes", action="store_true", help="plot RUN/probes.csv")
     what.add_argument("--diagnostics", action="store_true", help="plot RUN/diagnostics.csv")
+    what.add_argument("--solid", help="plot RUN/solids/SOLID.csv")
     ap.add_argument("--columns", help="comma-separated column names (default: see above)")
     ap.add_argument("--window", type=float, help="moving average over this many seconds")
     ap.add_argument("--tmin", type=float, help="start of the time range plotted [s]")
@@ -144,6 +160,15 @@ def main():
                 f"bodies in this run: {', '.join(bodies)}" if bodies else
                 "this run has no loads (only a [[body]] gets loads, a [[wall]] does not)"))
         title = f"loads on body '{body}'" if a.body else f"motion of body '{body}'"
+    elif a.solid:
+        path = os.path.join(a.run, "solids", a.solid + ".csv")
+        if not os.path.exists(path):
+            found = sorted(os.path.basename(p)[:-4]
+                           for p in glob.glob(os.path.join(a.run, "solids", "*.csv")))
+            raise SystemExit(f"{path}: no such file; " + (
+                f"solids in this run: {', '.join(found)}" if found else
+                "this run has no [[solid]]"))
+        title = f"elastic solid '{a.solid}'"
     elif a.probes:
         path = os.path.join(a.run, "probes.csv")
         if not os.path.exists(path):
@@ -156,7 +181,7 @@ def main():
     dim = a.dimension
     if dim is None and case is not None:
         dim = case.get("case", {}).get("dimension")
-    needs_dim = a.body or a.motion or a.diagnostics
+    needs_dim = a.body or a.motion or a.diagnostics or a.solid
     if dim is None and needs_dim:
         dim = run_dimension(a.run)
         if dim is None:
@@ -172,6 +197,10 @@ def main():
         cols = ["x", "y", "z"][:dim]
     elif a.diagnostics:
         cols = ["kinetic_energy", "max_speed"]
+    elif a.solid:
+        cols = [c for c in header[1:] if c.endswith(("_ux", "_uy") + (("_uz",) if dim == 3 else ()))]
+        if not cols:  # a solid without probes: its energies
+            cols = ["kinetic_energy", "strain_energy"]
     else:
         cols = header[1:]
     _, t, values = read_columns(path, cols)
@@ -182,6 +211,8 @@ def main():
         units = {c: motion_unit(c, dim) for c in cols}
     elif a.diagnostics:
         units = {c: diagnostics_unit(c, dim) for c in cols}
+    elif a.solid:
+        units = {c: solid_unit(c, dim) for c in cols}
     elif case is not None:
         units = probe_units(case, header, path, a.case)
     else:
