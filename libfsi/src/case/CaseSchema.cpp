@@ -19,17 +19,19 @@ namespace {
 using namespace parts;
 
 constexpr std::string_view kIntro =
-    R"(A case is one TOML file. `sphfsi check CASE.toml` validates it without
-running; every error names the file, line, column and key, and the command
-exits with code 2 without writing anything. Unknown keys are errors (a typo
+    R"(A case is one TOML file. `sphfsi check CASE.toml` validates it and builds
+its whole set-up (particles, structures, load meshes) without running,
+reporting it with the case's warnings; every error names the file, line,
+column and key, and the command exits with code 2 without writing anything. Unknown keys are errors (a typo
 never silently falls back to a default). Units are SI throughout. The
 vertical axis is the last one: y in 2D, z in 3D; gravity points along it by
 default.
 
-Examples: `data/cases/*.toml`. Every shipped validation case uses the
-[recommended setup](method.md#the-recommended-setup) of the numerics keys;
-the defaults below are the seed paper's where they differ from it. An
-option that is not part of the seed paper says where it comes from.)";
+Examples: `data/cases/*.toml`. The defaults below are the
+[recommended setup](method.md#the-recommended-setup) of the numerics keys,
+which every shipped validation case uses; `[numerics] setup = "paper"`
+makes them the seed paper's where they differ. An option that is not part
+of the seed paper says where it comes from.)";
 
 }  // namespace
 
