@@ -64,6 +64,7 @@ def metrics(run):
         raise SystemExit(f"{run}: the run ends at t = {t[-1]:.4g} s, before the end of the "
                          "RMS window (0.36 s): it stopped early (see its log), or its "
                          "end_time is short; no figures")
+    err = [interp(a, t, ux) - b for a, b in zip(te, xe) if a <= 0.36]
     k = max(range(len(ux)), key=lambda i: ux[i])
     return {
         "t": t, "ux": ux, "uy": uy,

@@ -362,7 +362,7 @@ TEST(Failure, DtCollapseNamesTheLimitAndTheLikelyCause) {
   const fs::path c =
       makeCase("dambreak2d", "dt",
                {{"spacing = 0.0025", "spacing = 0.01"},
-                {"max_velocity = 2.2 ", "sound_speed = 1.0 "},
+                {"max_velocity = 2.8 ", "sound_speed = 1.0 "},
                 {"end_time = 0.23", "end_time = 0.3"},
                 {"[physics]", "[run]\nmin_dt_ratio = 0.2\nmax_lost_fraction = 1.0\n\n[physics]"}});
   expectFailure(c, "dt", 6,

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -61,6 +62,18 @@ std::string lastLine(const fs::path& csv) {
   return last;
 }
 
+/// Runs `run` to its end; the code and message of the RunFailure that
+/// stopped it ({0, ""} when none did).
+std::pair<int, std::string> failureOf(fsi::Driver& run) {
+  run.start();
+  try {
+    while (!run.finished()) run.step();
+  } catch (const fsi::RunFailure& e) {
+    return {e.code(), e.what()};
+  }
+  return {0, ""};
+}
+
 TEST(Driver, FluidThroughAnOutflowFaceIsNotLost) {
   const fsi::Case c = fsi::parseFullCase(fallingBlock("outflow = [\"xmax\"]"), "sideways.toml");
   const fs::path out = scratch("outflow");
@@ -93,19 +106,13 @@ TEST(Driver, FluidLeavingElsewhereIsLostAndNamesTheFace) {
   fsi::RunOptions o;
   o.output = out;
   fsi::Driver run(c, o);
-  run.start();
-  try {
-    while (!run.finished()) run.step();
-    FAIL() << "the run did not stop";
-  } catch (const fsi::RunFailure& e) {
-    EXPECT_EQ(e.code(), fsi::kLostExit);
-    const std::string m = e.what();
-    EXPECT_NE(m.find("have left the domain at step"), std::string::npos) << m;
-    EXPECT_NE(m.find("(xmax "), std::string::npos) << m;
-    EXPECT_NE(m.find("through the domain's xmax face"), std::string::npos) << m;
-    EXPECT_NE(m.find("name that face in [domain] outflow"), std::string::npos) << m;
-    EXPECT_NE(m.find("the last good state"), std::string::npos) << m;
-  }
+  const auto [code, m] = failureOf(run);
+  EXPECT_EQ(code, fsi::kLostExit) << m;
+  EXPECT_NE(m.find("have left the domain at step"), std::string::npos) << m;
+  EXPECT_NE(m.find("(xmax "), std::string::npos) << m;
+  EXPECT_NE(m.find("through the domain's xmax face"), std::string::npos) << m;
+  EXPECT_NE(m.find("name that face in [domain] outflow"), std::string::npos) << m;
+  EXPECT_NE(m.find("the last good state"), std::string::npos) << m;
   EXPECT_EQ(run.coupler<2>().fluid().departures().outflow_fluid, 0u);
   fs::remove_all(out);
 }
@@ -132,17 +139,11 @@ dof = "rz"
   fsi::Case c = fsi::parseFullCase(text, "carried.toml");
   c.fluid.gravity = std::array<double, 3>{0.0, 0.0, 0.0};  // the water stays; the box leaves
   fsi::Driver run(c, fsi::RunOptions{});
-  run.start();
-  try {
-    while (!run.finished()) run.step();
-    FAIL() << "the run did not stop";
-  } catch (const fsi::RunFailure& e) {
-    EXPECT_EQ(e.code(), fsi::kLostExit);
-    const std::string m = e.what();
-    EXPECT_NE(m.find("an interface particle of 'carried'"), std::string::npos) << m;
-    EXPECT_NE(m.find("xmax face"), std::string::npos) << m;
-    EXPECT_NE(m.find("enlarge it"), std::string::npos) << m;
-  }
+  const auto [code, m] = failureOf(run);
+  EXPECT_EQ(code, fsi::kLostExit) << m;
+  EXPECT_NE(m.find("an interface particle of 'carried'"), std::string::npos) << m;
+  EXPECT_NE(m.find("xmax face"), std::string::npos) << m;
+  EXPECT_NE(m.find("enlarge it"), std::string::npos) << m;
   // It stopped as the first particle left (x = 0.2 m: within the 0.04 s
   // the box's near face takes to get there, plus a step).
   EXPECT_LT(run.time(), 0.04 / 2.0 + 0.01);

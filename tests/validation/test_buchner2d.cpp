@@ -35,19 +35,24 @@ Metrics metricsOf(const std::vector<double>& T, const std::vector<double>& p) {
   return m;
 }
 
-TEST(Buchner2D, WallPressureProbeReadsTheSensor) {
-  const sphtest::ShippedRun r = sphtest::runShipped("buchner2d", {.spacing = 0.01});
-  ASSERT_TRUE(r.complete);
-  const sph::CaseParams& p = r.c.fluid;
+/// The run's p_wall probe (probes.csv) in Buchner's units: p/(rho g H)
+/// against T = t sqrt(g/H).
+Metrics wallProbe(const sphtest::ShippedRun& r) {
   const sphtest::Table probes = sphtest::readCsv((r.dir / "probes.csv").string());
-  const std::vector<double> t = sphtest::column(probes, "t"),
-                            pw = sphtest::column(probes, "p_wall");
+  const std::vector<double> t = sphtest::column(probes, "t");
+  const std::vector<double> pw = sphtest::column(probes, "p_wall");
   std::vector<double> T, P;
   for (std::size_t i = 0; i < t.size(); ++i) {
     T.push_back(t[i] * std::sqrt(kG / kH));
-    P.push_back(pw[i] / (p.fluid.rho0 * kG * kH));
+    P.push_back(pw[i] / (r.c.fluid.fluid.rho0 * kG * kH));
   }
-  const Metrics sim = metricsOf(T, P);
+  return metricsOf(T, P);
+}
+
+TEST(Buchner2D, WallPressureProbeReadsTheSensor) {
+  const sphtest::ShippedRun r = sphtest::runShipped("buchner2d", {.spacing = 0.01});
+  ASSERT_TRUE(r.complete);
+  const Metrics sim = wallProbe(r);
   const sphtest::Table ref =
       sphtest::readCsv(sphtest::sourcePath("data/validation/buchner2d/buchner_2002_p_pysph.csv"));
   std::vector<std::pair<double, double>> pts;
@@ -79,15 +84,7 @@ TEST(Buchner2D, WallPressureProbeReadsTheSensor) {
 TEST(Buchner2DRegression, ImpactIsAPeakAndNothingPenetrates) {
   const sphtest::ShippedRun r = sphtest::runShipped("buchner2d", {.spacing = 0.01});
   ASSERT_TRUE(r.complete);
-  const sphtest::Table probes = sphtest::readCsv((r.dir / "probes.csv").string());
-  const std::vector<double> t = sphtest::column(probes, "t"),
-                            pw = sphtest::column(probes, "p_wall");
-  std::vector<double> T, P;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    T.push_back(t[i] * std::sqrt(kG / kH));
-    P.push_back(pw[i] / (r.c.fluid.fluid.rho0 * kG * kH));
-  }
-  const Metrics sim = metricsOf(T, P);
+  const Metrics sim = wallProbe(r);
   EXPECT_GT(sim.peak, 1.2 * sim.sustained);
   const sphtest::Table diag = sphtest::readCsv((r.dir / "diagnostics.csv").string());
   EXPECT_EQ(sphtest::column(diag, "penetrations").back(), 0.0);

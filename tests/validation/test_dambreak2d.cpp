@@ -21,6 +21,11 @@ TEST(DamBreak2D, FrontMatchesMartinMoyce) {
   ASSERT_GE(tankLength, 5.0 * a);  // room for the front up to T = 3
   ASSERT_GE(p.numerics.end_time * scale, 3.0);
 
+  // The default case runs within its own assumptions: no warning in its
+  // log (c0 >= 10 v_max, the flow's speed judged by all but its fastest
+  // 0.1 % of particles, a splash's spray).
+  const std::string log = sphtest::fileText(r.dir / "log.txt");
+  EXPECT_EQ(log.find("warning"), std::string::npos) << log;
   const sphtest::Table probes = sphtest::readCsv((r.dir / "probes.csv").string());
   const std::vector<double> t = sphtest::column(probes, "t"), x = sphtest::column(probes, "front");
   std::vector<double> T, X;

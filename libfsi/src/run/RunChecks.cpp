@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <string_view>
+#include <vector>
 
 #include "DriverImpl.hpp"
 
@@ -231,12 +232,29 @@ void DriverD<D>::check() {
                      where, dt, run.min_dt_ratio, dt0_, L.limiting(), L.sound, L.force, L.viscous,
                      who, cause(maxSpeed)));
   }
-  if (!warnedSpeed_ && maxSpeed > 0.1 * c0) {
-    warnedSpeed_ = true;
-    say(fmt::format(
-        "warning   {}: the fluid's max speed {:.4g} m/s exceeds c0/10 = {:.4g} m/s; density "
-        "errors grow as (v/c0)^2 beyond 1 %: raise fluid.sound_speed (c0 >= 10 v_max)",
-        where, maxSpeed, 0.1 * c0));
+  if (!warnedSpeed_ && maxSpeed > 0.1 * c0 && s.steps() % kGuardEvery == 0) {
+    // (Every kGuardEvery steps: a splash may keep the fastest particle
+    // above c0/10 for long.) The flow's speed, not one spray particle's: the speed that 0.1 % of
+    // the fluid particles exceed (a WCSPH splash flings single particles
+    // at about c0/10 whatever c0 is: its acoustic noise, not the flow).
+    std::vector<double> speeds;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!P.isFluid(i)) continue;
+      double v2 = 0.0;
+      for (int d = 0; d < D; ++d) v2 += P.v[d][i] * P.v[d][i];
+      speeds.push_back(v2);
+    }
+    const std::size_t k = speeds.size() - 1 - speeds.size() / 1000;
+    std::nth_element(speeds.begin(), speeds.begin() + static_cast<long>(k), speeds.end());
+    const double flow = std::sqrt(speeds[k]);
+    if (flow > 0.1 * c0) {
+      warnedSpeed_ = true;
+      say(fmt::format(
+          "warning   {}: the fluid's speed exceeds c0/10 = {:.4g} m/s (0.1 % of its particles "
+          "are faster than {:.4g} m/s, the fastest {:.4g} m/s); density errors grow as "
+          "(v/c0)^2 beyond 1 %: raise fluid.sound_speed (c0 >= 10 v_max)",
+          where, 0.1 * c0, flow, maxSpeed));
+    }
   }
 }
 
