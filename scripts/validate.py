@@ -129,7 +129,8 @@ def main():
         _, tail = rest.split(END, 1)
         body = "\n" + meta + "\n\n" + table + "\n"
         if problems:
-            body += "\nTests that failed besides their figures' misses:\n" + "\n".join(problems) + "\n"
+            body += ("\nThe tests that failed (here a miss fails its test, known or not):\n" +
+                     "\n".join(problems) + "\n")
         with open(PAGE, "w") as f:
             f.write(head + BEGIN + body + END + tail)
         print("written into " + os.path.relpath(PAGE, ROOT))
