@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <fsi/SolidFrames.hpp>
+#include <iterator>
 #include <sph/Probes.hpp>
 #include <sph/io/WriteGuard.hpp>
 #include <sph/io/detail/FaultHooks.hpp>
@@ -251,16 +252,20 @@ void RunOutputs<D>::sample() {
   const sph::Simulation<D>& sim = c_.fluid();
   if (probes_) probes_->row(sim.time(), sph::evaluateProbes(sim));
   const auto dg = sim.diagnostics();
-  std::vector<double> row{sim.nextDt(),
-                          dg.kinetic_energy,
-                          dg.fluid_mass,
-                          dg.max_speed,
-                          static_cast<double>(sim.lostFluid()),
-                          static_cast<double>(dg.lost_boundary),
-                          dg.boundary_gap,
-                          static_cast<double>(dg.penetrations)};
-  if (!fluid_.outflow.empty()) row.push_back(static_cast<double>(dg.outflow_fluid));
-  diagnostics_->row(sim.time(), row);
+  // The outflow column only where the case names outflow faces. (Built from
+  // an array, not by push_back: GCC 12 at -O3 without -march=native reports a
+  // false -Warray-bounds in the vector's reallocation path.)
+  const double cols[] = {sim.nextDt(),
+                         dg.kinetic_energy,
+                         dg.fluid_mass,
+                         dg.max_speed,
+                         static_cast<double>(sim.lostFluid()),
+                         static_cast<double>(dg.lost_boundary),
+                         dg.boundary_gap,
+                         static_cast<double>(dg.penetrations),
+                         static_cast<double>(dg.outflow_fluid)};
+  const std::size_t n = std::size(cols) - (fluid_.outflow.empty() ? 1 : 0);
+  diagnostics_->row(sim.time(), std::vector<double>(cols, cols + n));
 }
 
 // The solids' frames beside the particles', listed in the .pvd as part 1 + k.
