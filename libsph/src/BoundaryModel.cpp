@@ -13,7 +13,7 @@ namespace {
 template <int D>
 class DynamicBoundary final : public BoundaryModel<D> {
  public:
-  DynamicBoundary() : BoundaryModel<D>(false) {}
+  DynamicBoundary() : BoundaryModel<D>(BoundaryModel<D>::Sets::None) {}
   void beforeEvaluation(Particles<D>&, const CellGrid<D>&) override {}
 };
 
@@ -58,7 +58,7 @@ template <int D>
 class ModifiedBoundary final : public BoundaryModel<D> {
  public:
   ModifiedBoundary(KernelType kernel, double h, double rho0)
-      : BoundaryModel<D>(true), kernel_(kernel), h_(h), rho0_(rho0) {}
+      : BoundaryModel<D>(BoundaryModel<D>::Sets::Ghosts), kernel_(kernel), h_(h), rho0_(rho0) {}
 
   void beforeEvaluation(Particles<D>& P, const CellGrid<D>& grid) override {
     if (kernel_ == KernelType::CubicSpline)
@@ -138,13 +138,110 @@ class ModifiedBoundary final : public BoundaryModel<D> {
   std::vector<std::uint32_t> fluidBefore_;
 };
 
+/// The generalized wall boundary of Adami, Hu & Adams (J. Comput. Phys. 231
+/// (2012) 7057-7075, eq. 27): each boundary particle w takes the pressure
+///   p_w = [sum_f p_f W_wf + (g - a_w) . sum_f rho_f (x_w - x_f) W_wf] / sum_f W_wf
+/// over its fluid neighbours f within 2h, which makes the pressure
+/// gradient across the wall the one the fluid's momentum balance asks for
+/// (hydrostatic under gravity, -rho a_w . n on an accelerating face), so
+/// the fluid stays one spacing from the boundary particles, i.e. on the
+/// wall's face (they sit dp/2 behind it). p_w is floored at 0 (a wall does
+/// not pull on the water, as the dynamic boundary's rho >= rho0), and the
+/// particle's density is the EOS's for p_w (rho0 where no fluid is near).
+/// a_w is the particle's acceleration, Particles::a (zero for fixed walls
+/// and gates; a placed structure's from its velocity change over the step).
+template <int D>
+class GeneralizedBoundary final : public BoundaryModel<D> {
+ public:
+  GeneralizedBoundary(KernelType kernel, double h, const Murnaghan& eos,
+                      const std::array<double, 3>& g)
+      : BoundaryModel<D>(BoundaryModel<D>::Sets::All), kernel_(kernel), h_(h), eos_(eos) {
+    for (int d = 0; d < D; ++d) g_[d] = g[d];
+  }
+
+  void beforeEvaluation(Particles<D>& P, const CellGrid<D>& grid) override {
+    if (kernel_ == KernelType::CubicSpline)
+      run(P, grid, CubicSpline<D, double>(h_));
+    else
+      run(P, grid, WendlandC2<D, double>(h_));
+  }
+
+  std::size_t bytes() const override {
+    return fluidBefore_.capacity() * sizeof(std::uint32_t) + pf_.capacity() * sizeof(double);
+  }
+
+ private:
+  template <class Kern>
+  void run(Particles<D>& P, const CellGrid<D>& grid, const Kern& kern) {
+    const double supp2 = 4.0 * h_ * h_;
+    const double rho0 = eos_.rho0;
+    const std::int64_t n = static_cast<std::int64_t>(P.size());
+    std::vector<std::uint32_t>& fluidBefore = fluidBefore_;
+    countFluidBefore(P, fluidBefore);
+    std::vector<double>& pf = pf_;  // the fluid's pressures, once each
+    pf.resize(P.size());
+#pragma omp parallel
+    {
+#pragma omp for schedule(static)
+      for (std::int64_t ii = 0; ii < n; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        pf[i] = P.isFluid(i) ? eos_.pressure(P.rho[i]) : 0.0;
+      }
+#pragma omp for schedule(dynamic, 256)
+      for (std::int64_t ii = 0; ii < n; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        if (P.isFluid(i)) continue;
+        std::array<double, D> xw;
+        for (int d = 0; d < D; ++d) xw[d] = P.x[d][i];
+        double sw = 0.0, sp = 0.0, sr[D] = {};
+        auto pair = [&](std::uint32_t j) {
+          if (!P.isFluid(j)) return;
+          double dx[D], r2 = 0.0;
+          for (int d = 0; d < D; ++d) {
+            dx[d] = xw[d] - P.x[d][j];
+            r2 += dx[d] * dx[d];
+          }
+          if (r2 >= supp2) return;
+          const double w = kern.W(std::sqrt(r2));
+          sw += w;
+          sp += pf[j] * w;
+          const double rw = P.rho[j] * w;
+          for (int d = 0; d < D; ++d) sr[d] += rw * dx[d];
+        };
+        grid.forEachCandidateRun(xw, 2.0 * h_, [&](std::uint32_t lo, std::uint32_t hi) {
+          if (fluidBefore[hi] != fluidBefore[lo])
+            for (std::uint32_t j = lo; j < hi; ++j) pair(j);
+        });
+        double rho = rho0;
+        if (sw > 0.0) {
+          double p = sp;
+          for (int d = 0; d < D; ++d) p += (g_[d] - P.a[d][i]) * sr[d];
+          p /= sw;
+          if (p > 0.0) rho = eos_.density(p);
+        }
+        P.rho[i] = rho;
+      }
+    }
+  }
+
+  KernelType kernel_;
+  double h_;
+  Murnaghan eos_;
+  double g_[D] = {};
+  std::vector<std::uint32_t> fluidBefore_;
+  std::vector<double> pf_;
+};
+
 }  // namespace
 
 template <int D>
 std::unique_ptr<BoundaryModel<D>> BoundaryModel<D>::make(const CaseParams& params, double h,
-                                                         double rho0) {
+                                                         const Murnaghan& eos) {
   if (params.numerics.boundary == BoundaryType::Modified)
-    return std::make_unique<ModifiedBoundary<D>>(params.numerics.kernel, h, rho0);
+    return std::make_unique<ModifiedBoundary<D>>(params.numerics.kernel, h, eos.rho0);
+  if (params.numerics.boundary == BoundaryType::Generalized)
+    return std::make_unique<GeneralizedBoundary<D>>(params.numerics.kernel, h, eos,
+                                                    params.gravityVector());
   return std::make_unique<DynamicBoundary<D>>();
 }
 

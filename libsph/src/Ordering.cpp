@@ -142,8 +142,8 @@ bool sortByCell(Particles<D>& P, CellGrid<D>& grid, OrderingScratch& s) {
     P.forEachField([&](auto& f) {
       using V = typename std::decay_t<decltype(f)>::value_type;
       if constexpr (std::is_same_v<V, double>) {
-        for (int d = 0; d < D; ++d)
-          if (&f == &P.a[d]) return;  // not carried: the next evaluation sets it
+        // (The acceleration too: a placed structure particle's, set before
+        // the sort, is the generalized wall's input to the next evaluation.)
         permute(f.data(), s.f64.data(), same, same);
       } else if constexpr (std::is_same_v<V, std::int64_t>) {
         // Through the double scratch bit for bit: one scratch array fewer.

@@ -74,10 +74,9 @@ class Passes final : public PairPasses<D> {
             grid, gr, [&](std::int64_t first, std::int64_t last, std::uint32_t b, std::uint32_t e) {
               if (packed_.fluidBefore[e] == packed_.fluidBefore[b] &&
                   !packed_.fluidNear(grid, first, last)) {
-                for (std::uint32_t i = b; i < e; ++i) {  // dry boundary
-                  pts.drho[i] = 0.0;
-                  for (int d = 0; d < D; ++d) pts.a[d][i] = 0.0;
-                }
+                // Dry boundary (its acceleration, Particles::a, is not the
+                // evaluation's to set).
+                for (std::uint32_t i = b; i < e; ++i) pts.drho[i] = 0.0;
                 return;
               }
               const auto origin = originOf(pts, b);
@@ -85,8 +84,6 @@ class Passes final : public PairPasses<D> {
               for (std::uint32_t i = b; i < e; ++i) {
                 const Target<D> ti = target(pts, packed_, i, origin.data());
                 rhomax = std::max(rhomax, pts.rho[i]);
-                if (!pts.isFluid(i))
-                  for (int d = 0; d < D; ++d) pts.a[d][i] = 0.0;
                 if (pts.isStructure(i)) {
                   double ap[D], av[D];
                   Real g2;

@@ -48,6 +48,8 @@ struct Simulation<D>::Impl {
   std::unique_ptr<BoundaryModel<D>> boundary;
   std::uint64_t layout = 0;  // numbers the particles' order (PairPasses::pack)
   bool structures = false;   // any structure particle (set by init and restoreState)
+  // The structure particles' velocities before placeStructure() (v^n).
+  std::array<std::vector<double>, D> placedFrom;
 };
 
 namespace {
@@ -57,28 +59,29 @@ constexpr std::int32_t kStructureKind = static_cast<std::int32_t>(Kind::Structur
 /// The integrated density of particle i, from r (its density advanced by
 /// its rate): the fluid's r; a boundary particle's max(rho0, r) where the
 /// integrator advances its density, else its density unchanged (where the
-/// boundary model sets it: BoundaryModel::setsGhostDensities(), for the
-/// particles with a ghost node, Particles::hasGhost()). Over raw arrays and
+/// boundary model sets it: BoundaryModel::sets(), every boundary particle
+/// or those with a ghost node, Particles::hasGhost()). Over raw arrays and
 /// branch-free, so that the drift's and the correction's loops vectorise.
 template <int D>
 struct DensityRule {
   const std::int32_t* kind;
   const double *g0, *g1, *g2;
-  bool ghostsSet;
+  bool ghostsSet, allSet;
   double rho0;
   DensityRule(const Particles<D>& P, const BoundaryModel<D>& bm, double rho0_)
       : kind(P.kind.data()),
         g0(P.ghost[0].data()),
         g1(P.ghost[1].data()),
         g2(P.ghost[D - 1].data()),
-        ghostsSet(bm.setsGhostDensities()),
+        ghostsSet(bm.sets() == BoundaryModel<D>::Sets::Ghosts),
+        allSet(bm.sets() == BoundaryModel<D>::Sets::All),
         rho0(rho0_) {}
   double operator()(std::size_t i, double rho, double r) const {
     double g = 0.0;  // as Particles::hasGhost()
     g += g0[i] * g0[i];
     g += g1[i] * g1[i];
     if constexpr (D == 3) g += g2[i] * g2[i];
-    const bool integrates = !(ghostsSet & (g > 0.0));
+    const bool integrates = !(allSet | (ghostsSet & (g > 0.0)));
     const double clamped = rho0 < r ? r : rho0;  // std::max(rho0, r)
     const double boundary = integrates ? clamped : rho;
     return kind[i] == kFluidKind ? r : boundary;
@@ -129,7 +132,7 @@ void Simulation<D>::init() {
   if (params_.dimension != D) throw Error("simulation: case dimension does not match the solver");
   impl_ = std::make_unique<Impl>();
   h_ = params_.numerics.h_factor * params_.numerics.spacing;
-  impl_->boundary = BoundaryModel<D>::make(params_, h_, eos_.rho0);
+  impl_->boundary = BoundaryModel<D>::make(params_, h_, eos_);
   impl_->passes = makePairPasses<D>();
   impl_->pass = passParams(params_, eos_, h_);
   if (pts_.size() == 0) throw Error("simulation: the case creates no particles");
@@ -170,6 +173,25 @@ template <int D>
 void Simulation<D>::applyBoundaryModel() {
   const Lap lap(times_.boundary);
   impl_->boundary->beforeEvaluation(pts_, grid_);
+}
+
+template <int D>
+void Simulation<D>::beforePlacement() {
+  Impl& I = *impl_;
+  for (int d = 0; d < D; ++d) I.placedFrom[d].assign(pts_.v[d].begin(), pts_.v[d].end());
+}
+
+// The structure particles' acceleration over the step, (v^{n+1} - v^n) /
+// dt, for the generalized wall's a_w (BoundaryModel.hpp): exact for a
+// constant acceleration; from the saved particles alone, so a restored
+// state or an implicit coupler's repeated step gives the same.
+template <int D>
+void Simulation<D>::afterPlacement() {
+  Impl& I = *impl_;
+  const double inv = dt_ > 0.0 ? 1.0 / dt_ : 0.0;
+  for (std::size_t i = 0; i < pts_.size(); ++i)
+    if (pts_.isStructure(i))
+      for (int d = 0; d < D; ++d) pts_.a[d][i] = (pts_.v[d][i] - I.placedFrom[d][i]) * inv;
 }
 
 template <int D>

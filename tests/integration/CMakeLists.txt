@@ -3,7 +3,8 @@ add_executable(sph_integration_tests
   test_cli_run.cpp
   test_solids.cpp
   test_load_export.cpp
-  test_restart.cpp)
+  test_restart.cpp
+  test_wall_boundary.cpp)
 target_include_directories(sph_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(sph_integration_tests PRIVATE
   sphfsi_options sph::sph fsi::fsi fmt::fmt GTest::gtest_main VTK::IOXML VTK::CommonDataModel)

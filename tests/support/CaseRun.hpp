@@ -26,6 +26,21 @@ inline std::string sourcePath(const std::string& rel) {
 /// figures next to the recommended ones (its bounds are the recommended
 /// setup's: a miss there is a figure, not a defect).
 inline void applySetup(sph::CaseParams& p) {
+  // SPHFSI_BOUNDARY = dynamic | mdbc | generalized: every case with that
+  // boundary model (the comparison of the candidates on the same cases,
+  // docs/method.md#boundaries; runs go to their own folders).
+  if (const char* b = std::getenv("SPHFSI_BOUNDARY")) {
+    const std::string v(b);
+    if (v == "dynamic")
+      p.numerics.boundary = sph::BoundaryType::Dynamic;
+    else if (v == "mdbc")
+      p.numerics.boundary = sph::BoundaryType::Modified;
+    else if (v == "generalized")
+      p.numerics.boundary = sph::BoundaryType::Generalized;
+    else
+      throw std::runtime_error("SPHFSI_BOUNDARY: \"dynamic\", \"mdbc\" or \"generalized\", got \"" +
+                               v + "\"");
+  }
   const char* setup = std::getenv("SPHFSI_SETUP");
   if (setup == nullptr || std::string(setup) == "recommended") return;
   if (std::string(setup) != "paper")

@@ -176,6 +176,7 @@ inline ShippedRun runShipped(const std::string& name, Overrides o = {}) {
   }
   const char* setup = std::getenv("SPHFSI_SETUP");
   if (setup != nullptr && std::string(setup) == "paper") tag += "_paper";
+  if (const char* b = std::getenv("SPHFSI_BOUNDARY")) tag += std::string("_") + b;
   applySetup(r.c.fluid);
   sph::validate(r.c.fluid);
   std::snprintf(buf, sizeof buf, ", dp = %g m", r.c.fluid.numerics.spacing);

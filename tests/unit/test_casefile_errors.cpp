@@ -181,8 +181,8 @@ TEST(CaseFile, OutOfRange) {
   const std::string bnd =
       replaced(kMinimal2D, "end_time = 1.0", "end_time = 1.0\nboundary = \"ghost\"");
   EXPECT_CONTAINS(errorOf(bnd), at(bnd, "boundary") +
-                                    "12: error: key 'numerics.boundary': must be \"dynamic\" "
-                                    "or \"mdbc\", got \"ghost\"");
+                                    "12: error: key 'numerics.boundary': must be one of "
+                                    "\"dynamic\", \"mdbc\", \"generalized\", got \"ghost\"");
   // The mDBC study options are gone: a case file that still has one is told.
   const std::string slip = replaced(kMinimal2D, "end_time = 1.0",
                                     "end_time = 1.0\nboundary = \"mdbc\"\nmdbc_slip = \"mirror\"");

@@ -111,8 +111,9 @@ void Reader::readNumerics(const Table& top, sph::NumericsParams& n) const {
   n.shepard_every = integerOr(t, "shepard_every");
   n.density_diffusion =
       number(t, "density_diffusion").value_or(paper_ ? 0.0 : spec(t, "density_diffusion").number());
-  n.boundary =
-      choiceOr(t, "boundary") == 0 ? sph::BoundaryType::Dynamic : sph::BoundaryType::Modified;
+  static constexpr sph::BoundaryType kBoundaries[] = {
+      sph::BoundaryType::Dynamic, sph::BoundaryType::Modified, sph::BoundaryType::Generalized};
+  n.boundary = kBoundaries[choiceOr(t, "boundary")];
   n.end_time = requiredNumber(t, "end_time", "simulated time [s]");
 }
 

@@ -174,10 +174,13 @@ here (LS-DYNA replaces 0 by its default 0.06).)"});
             "dynamic boundary, English et al., Computational Particle Mechanics 9 (2022) 1–15: "
             "each particle's density extrapolated, to first order, from the fluid around its "
             "mirror image through the wetted surface; ρ0 where no fluid is near; "
-            "[method](method.md#boundaries)). Recommended `\"dynamic\"`; `\"mdbc\"` is not part "
-            "of the seed paper and reads wall pressures low in the validation cases",
+            "[method](method.md#boundaries)) or `\"generalized\"` (Adami, Hu & Adams, J. Comput. "
+            "Phys. 231 (2012) 7057–7075: each particle's pressure extrapolated from its fluid "
+            "neighbours with the hydrostatic and inertial term ρ (g − a) · r, never below 0; "
+            "no gap between the water and the wall's face). Recommended `\"dynamic\"`; the "
+            "others are not part of the seed paper",
             kAny,
-            {"dynamic", "mdbc"}},
+            {"dynamic", "mdbc", "generalized"}},
            {"end_time", T::Number, "", "s", "simulated time", lib("numerics.end_time"), {}, true},
        },
        ""});

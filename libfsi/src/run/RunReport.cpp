@@ -76,6 +76,10 @@ void reportFluid(const sph::Simulation<D>& sim, RunObserver& out) {
       p.fluid.viscosity));
   if (p.numerics.boundary == sph::BoundaryType::Modified)
     out.line("boundary  modified dynamic (mDBC: density from each ghost node)");
+  else if (p.numerics.boundary == sph::BoundaryType::Generalized)
+    out.line(
+        "boundary  generalized wall (Adami et al. 2012: pressure from the fluid, with rho (g - a) "
+        ". r)");
   else
     out.line("boundary  dynamic (density from continuity)");
   if (p.numerics.density_diffusion > 0.0)

@@ -37,7 +37,7 @@ struct FluidParams {
 };
 
 /// Boundary particle treatment (NumericsParams::boundary).
-enum class BoundaryType { Dynamic, Modified };
+enum class BoundaryType { Dynamic, Modified, Generalized };
 struct NumericsParams {
   double spacing = 0.0;  ///< initial particle spacing dp [m]
   KernelType kernel = KernelType::CubicSpline;
@@ -51,7 +51,9 @@ struct NumericsParams {
   double density_diffusion = 0.1;
   /// Wall and structure particles: dynamic (density from the continuity
   /// equation, the paper's) or modified dynamic (mDBC, English et al. 2022:
-  /// density extrapolated from the fluid at each particle's ghost node).
+  /// density extrapolated from the fluid at each particle's ghost node) or
+  /// the generalized wall (Adami, Hu & Adams 2012: pressure extrapolated
+  /// from the fluid neighbours with the hydrostatic and inertial term).
   BoundaryType boundary = BoundaryType::Dynamic;
   double end_time = 0.0;  ///< simulated time [s]
 };

@@ -20,13 +20,16 @@ struct Particles {
 
   std::array<std::vector<double>, D> x;  ///< position [m]
   std::array<std::vector<double>, D> v;  ///< velocity [m/s]
-  std::array<std::vector<double>, D> a;  ///< acceleration [m/s^2] (fluid only)
-  std::vector<double> rho;               ///< density [kg/m^3]
-  std::vector<double> drho;              ///< density rate [kg/m^3/s]
-  std::vector<double> mass;              ///< [kg]
-  std::vector<std::int32_t> kind;        ///< Kind as integer
-  std::vector<std::int32_t> group;       ///< gate index (walls) or body index (structure), else -1
-  std::vector<std::int64_t> id;          ///< stable identifier, 0-based at creation
+  /// Acceleration [m/s^2]: a fluid particle's from the last evaluation; a
+  /// placed structure particle's over the last step (the generalized wall
+  /// reads it); zero for walls and gates.
+  std::array<std::vector<double>, D> a;
+  std::vector<double> rho;          ///< density [kg/m^3]
+  std::vector<double> drho;         ///< density rate [kg/m^3/s]
+  std::vector<double> mass;         ///< [kg]
+  std::vector<std::int32_t> kind;   ///< Kind as integer
+  std::vector<std::int32_t> group;  ///< gate index (walls) or body index (structure), else -1
+  std::vector<std::int64_t> id;     ///< stable identifier, 0-based at creation
   /// Boundary particles: x_ghost - x, the offset to the mirror image of the
   /// particle through the wetted surface (modified dynamic boundary, mDBC);
   /// zero for fluid and for boundary particles without one.

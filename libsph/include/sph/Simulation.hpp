@@ -166,7 +166,9 @@ class Simulation {
   template <class Place>
   void placeStructure(Place&& place) {
     requirePhase(Phase::Drifted, "placeStructure");
+    beforePlacement();
     place(pts_);
+    afterPlacement();
   }
   void endStep();
 
@@ -265,6 +267,10 @@ class Simulation {
   /// boundary): see BoundaryModel.hpp.
   void applyBoundaryModel();
 
+  /// Around placeStructure's callback: the structure particles'
+  /// acceleration over the step from their velocities (Particles::a).
+  void beforePlacement();
+  void afterPlacement();
   /// Recomputes the density rates only (continuity with current velocities).
   void computeDensityRates();
 
