@@ -88,6 +88,31 @@ TEST(Bodies, FixedSubmergedCylinderFeelsBuoyancy) {
                                     std::abs(m.mz) / (buoyancy * spec.radius), 0.01));
 }
 
+TEST(Bodies, AcceleratedDiscFeelsThePotentialFlowAddedMass) {
+  // CI: R = 10 dp (the case: 20 dp). data/validation/accelerated_disc2d.
+  const sphtest::ShippedRun r = sphtest::runShipped("accelerated_disc2d", {0.005});
+  ASSERT_TRUE(r.complete);
+  const auto& spec = r.c.bodies.at(0);
+  ASSERT_EQ(spec.shape, fsi::BodySpec::Shape::Cylinder);
+  const fsi::MotionLaw& law = spec.dofs[0].law;
+  const sphtest::Table t = sphtest::readCsv((r.dir / "loads" / (spec.name + ".csv")).string());
+  const auto time = sphtest::column(t, "t"), fx = sphtest::column(t, "Fx");
+  // Each row is the interval mean of the force since the previous one: the
+  // law's mean acceleration over the same interval is its velocity change.
+  double sfa = 0.0, saa = 0.0;
+  for (std::size_t i = 1; i < time.size(); ++i) {
+    if (time[i - 1] < 0.05) continue;
+    const double a = (law.rate(time[i]) - law.rate(time[i - 1])) / (time[i] - time[i - 1]);
+    sfa += fx[i] * a;
+    saa += a * a;
+  }
+  ASSERT_GT(saa, 0.0);
+  const double added = -sfa / saa;
+  const double exact = r.c.fluid.fluid.rho0 * std::numbers::pi * spec.radius * spec.radius;
+  sphtest::check(r, sphtest::relative("added mass, fitted over 0.05-0.2 s", added, exact, 0.05,
+                                      "rho pi R^2 (potential flow)"));
+}
+
 TEST(Bodies, FloatingBoxSettlesAtArchimedesDraft) {
   const sphtest::ShippedRun r = sphtest::runShipped("floating_box2d");
   ASSERT_TRUE(r.complete);
