@@ -133,7 +133,13 @@ BodyPoints bodyPoints(const BodySpec& b, double dp) {
   if (b.layers < 1) throw Error("body '" + b.name + "': layers must be >= 1");
   BodyPoints out;
   // Lattice sites of spacing dp aligned with the box (or centred on the
-  // cylinder), within `layers` spacings of the surface.
+  // cylinder) between dp/2 and dp/2 + `layers` spacings under the surface:
+  // the outer layer dp/2 inside it, as a wall's (a box's sites lie at
+  // depths dp/2, 3 dp/2, ... exactly; a cylinder's sites at its surface
+  // are left out, which took the fluid's first layer to within 0.12 dp of
+  // them). The tolerance keeps a site and its mirror image through the
+  // centre together whatever the rounding of their coordinates (a disc of
+  // R = 10 dp lost its site at x = c + R and kept the one at c - R).
   std::array<double, D> lo, hi;
   for (int d = 0; d < D; ++d) {
     lo[d] = b.shape == BodySpec::Shape::Box ? b.box.min[d] : b.centre[d] - b.radius - 0.5 * dp;
@@ -149,7 +155,8 @@ BodyPoints bodyPoints(const BodySpec& b, double dp) {
     std::array<double, D> x;
     for (int d = 0; d < D; ++d) x[d] = latticeCoordinate(lo[d], i[d], dp);
     const double depth = depthInShape<D>(b, x);
-    if (depth >= 0.0 && depth < b.layers * dp) {
+    const double tol = 1e-9 * dp;
+    if (depth >= 0.5 * dp - tol && depth < (b.layers + 0.5) * dp - tol) {
       const std::array<double, D> ghost = ghostInShape<D>(b, x);
       Vec3 p{}, g{};
       for (int d = 0; d < D; ++d) {

@@ -4,7 +4,9 @@
 // moment; and the fluid's step phases the coupler calls.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fsi/BodyParticles.hpp>
 #include <fsi/Coupler.hpp>
 #include <fsi/Error.hpp>
 #include <fsi/RigidStructure.hpp>
@@ -26,6 +28,58 @@ fsi::RigidBodyParams springBody(double m, double k, double c) {
   p.dofs[1] = {Dof::Mode::Spring, k, c, {}};
   p.velocity = {0.0, 1.0, 0.0};
   return p;
+}
+
+/// The depth of p under a body's surface.
+double depthIn(const fsi::BodySpec& b, const Vec3& p, int dim) {
+  if (b.shape == fsi::BodySpec::Shape::Cylinder) {
+    double r2 = 0.0;
+    for (int d = 0; d < dim; ++d) r2 += (p[d] - b.centre[d]) * (p[d] - b.centre[d]);
+    return b.radius - std::sqrt(r2);
+  }
+  double depth = 1e300;
+  for (int d = 0; d < dim; ++d) depth = std::min({depth, p[d] - b.box.min[d], b.box.max[d] - p[d]});
+  return depth;
+}
+
+TEST(BodyPoints, OuterLayerSitsHalfASpacingInsideAndTheSetIsSymmetric) {
+  // A disc of R = 10 dp (the accelerated disc's) and R = 8 dp (the
+  // submerged cylinder's), and a box: every site dp/2 to dp/2 + 3 dp under
+  // the surface (1e-9 dp: round-off), the outer layer at dp/2 on the box's
+  // faces, and the mirror image of every site through the centre a site
+  // too (1e-9 dp), so a uniform pressure pushes the body nowhere.
+  const double dp = 0.005;
+  std::vector<fsi::BodySpec> bodies(3);
+  bodies[0].shape = bodies[1].shape = fsi::BodySpec::Shape::Cylinder;
+  bodies[0].centre = {0.5, 0.25, 0.0};
+  bodies[0].radius = 0.05;
+  bodies[1].centre = {0.2, 0.09, 0.0};
+  bodies[1].radius = 0.04;
+  bodies[2].box.min = {0.15, 0.06, 0.0};
+  bodies[2].box.max = {0.25, 0.12, 0.0};
+  for (const fsi::BodySpec& b : bodies) {
+    const fsi::BodyPoints pts = fsi::bodyPoints<2>(b, dp);
+    const Vec3 c =
+        b.shape == fsi::BodySpec::Shape::Cylinder
+            ? b.centre
+            : Vec3{0.5 * (b.box.min[0] + b.box.max[0]), 0.5 * (b.box.min[1] + b.box.max[1]), 0.0};
+    double shallowest = 1e300;
+    for (const Vec3& p : pts.position) {
+      const double depth = depthIn(b, p, 2);
+      shallowest = std::min(shallowest, depth);
+      EXPECT_GE(depth, 0.5 * dp - 1e-9 * dp);
+      EXPECT_LT(depth, 3.5 * dp);
+      const Vec3 m{2.0 * c[0] - p[0], 2.0 * c[1] - p[1], 0.0};
+      const bool mirrored =
+          std::any_of(pts.position.begin(), pts.position.end(), [&](const Vec3& q) {
+            return std::abs(q[0] - m[0]) < 1e-9 * dp && std::abs(q[1] - m[1]) < 1e-9 * dp;
+          });
+      EXPECT_TRUE(mirrored) << "site (" << p[0] << ", " << p[1] << ") has no mirror image";
+    }
+    EXPECT_NEAR(shallowest, 0.5 * dp, b.shape == fsi::BodySpec::Shape::Box ? 1e-9 * dp : 0.5 * dp);
+  }
+  // The box keeps its three full layers: (20 x 12) - (14 x 6) sites.
+  EXPECT_EQ(fsi::bodyPoints<2>(bodies[2], dp).position.size(), 20u * 12u - 14u * 6u);
 }
 
 TEST(RigidStructure, SaveAndRestoreRepeatAStepBitForBit) {

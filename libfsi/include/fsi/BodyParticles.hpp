@@ -45,9 +45,10 @@ struct BodySpec {
 double latticeCoordinate(double lo, long i, double dp);
 
 /// A body's interface points: the lattice sites of spacing dp aligned with
-/// its box (or centred on its cylinder) within `layers` spacings of its
-/// surface, and the mDBC ghost offset of each (twice the vector to the
-/// nearest point of the surface).
+/// its box (or centred on its cylinder) between dp/2 and dp/2 + `layers`
+/// spacings under its surface (the outer layer dp/2 inside it, as a
+/// wall's), symmetric about its centre, and the mDBC ghost offset of each
+/// (twice the vector to the nearest point of the surface).
 struct BodyPoints {
   std::vector<Vec3> position, ghost;
 };
