@@ -82,7 +82,9 @@ TEST(Bodies, FixedSubmergedCylinderFeelsBuoyancy) {
   // along x_ij, not the normal, and on the lattice's count of a circle
   // their lever arms do not cancel. It grows with density diffusion, which
   // acts between fluid particles only, so one-sidedly next to the disc
-  // (0.04 % of F r without it, 0.5 % with the recommended delta = 0.1).
+  // (0.04 % of F r without it, 0.5 % with the recommended delta = 0.1,
+  // when the disc's particle set was lopsided; 0.0 % since it is
+  // symmetric).
   // Held to 1 % of F r.
   sphtest::check(r, sphtest::atMost("moment about the centre, of F r",
                                     std::abs(m.mz) / (buoyancy * spec.radius), 0.01));
