@@ -61,10 +61,7 @@ class ModifiedBoundary final : public BoundaryModel<D> {
       : BoundaryModel<D>(BoundaryModel<D>::Sets::Ghosts), kernel_(kernel), h_(h), rho0_(rho0) {}
 
   void beforeEvaluation(Particles<D>& P, const CellGrid<D>& grid) override {
-    if (kernel_ == KernelType::CubicSpline)
-      run(P, grid, CubicSpline<D, double>(h_));
-    else
-      run(P, grid, WendlandC2<D, double>(h_));
+    dispatchKernel<D, double>(kernel_, h_, [&](const auto& kern) { run(P, grid, kern); });
   }
 
   std::size_t bytes() const override { return fluidBefore_.capacity() * sizeof(std::uint32_t); }
@@ -160,10 +157,7 @@ class GeneralizedBoundary final : public BoundaryModel<D> {
   }
 
   void beforeEvaluation(Particles<D>& P, const CellGrid<D>& grid) override {
-    if (kernel_ == KernelType::CubicSpline)
-      run(P, grid, CubicSpline<D, double>(h_));
-    else
-      run(P, grid, WendlandC2<D, double>(h_));
+    dispatchKernel<D, double>(kernel_, h_, [&](const auto& kern) { run(P, grid, kern); });
   }
 
   std::size_t bytes() const override {

@@ -302,12 +302,14 @@ void fillBuffer(NeighborBuffer<D>& B, const CellGrid<D>& grid, std::int64_t firs
   B.n = (n + kSimdPad - 1) / kSimdPad * kSimdPad;
 }
 
-template <int D, class Fn>
+/// fn(kernel) with the kernel `t` names, of smoothing length h, in the
+/// pair loops' precision (Real) or another (the boundary models': double).
+template <int D, class T = Real, class Fn>
 void dispatchKernel(KernelType t, double h, Fn&& fn) {
   if (t == KernelType::CubicSpline)
-    fn(CubicSpline<D, Real>(h));
+    fn(CubicSpline<D, T>(h));
   else
-    fn(WendlandC2<D, Real>(h));
+    fn(WendlandC2<D, T>(h));
 }
 
 /// The target groups: runs of at most kGroup<D> active cells of one row

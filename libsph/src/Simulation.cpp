@@ -48,7 +48,8 @@ struct Simulation<D>::Impl {
   std::unique_ptr<BoundaryModel<D>> boundary;
   std::uint64_t layout = 0;  // numbers the particles' order (PairPasses::pack)
   bool structures = false;   // any structure particle (set by init and restoreState)
-  // The structure particles' velocities before placeStructure() (v^n).
+  // The structure particles' velocities before placeStructure() (v^n),
+  // in particle order.
   std::array<std::vector<double>, D> placedFrom;
 };
 
@@ -178,7 +179,10 @@ void Simulation<D>::applyBoundaryModel() {
 template <int D>
 void Simulation<D>::beforePlacement() {
   Impl& I = *impl_;
-  for (int d = 0; d < D; ++d) I.placedFrom[d].assign(pts_.v[d].begin(), pts_.v[d].end());
+  for (int d = 0; d < D; ++d) I.placedFrom[d].clear();
+  for (std::size_t i = 0; i < pts_.size(); ++i)
+    if (pts_.isStructure(i))
+      for (int d = 0; d < D; ++d) I.placedFrom[d].push_back(pts_.v[d][i]);
 }
 
 // The structure particles' acceleration over the step, (v^{n+1} - v^n) /
@@ -189,9 +193,12 @@ template <int D>
 void Simulation<D>::afterPlacement() {
   Impl& I = *impl_;
   const double inv = dt_ > 0.0 ? 1.0 / dt_ : 0.0;
+  std::size_t k = 0;
   for (std::size_t i = 0; i < pts_.size(); ++i)
-    if (pts_.isStructure(i))
-      for (int d = 0; d < D; ++d) pts_.a[d][i] = (pts_.v[d][i] - I.placedFrom[d][i]) * inv;
+    if (pts_.isStructure(i)) {
+      for (int d = 0; d < D; ++d) pts_.a[d][i] = (pts_.v[d][i] - I.placedFrom[d][k]) * inv;
+      ++k;
+    }
 }
 
 template <int D>
@@ -441,6 +448,7 @@ std::size_t Simulation<D>::bytes() const {
   b += I.passes->bytes();
   for (int d = 0; d < D; ++d) b += (fpress_[d].capacity() + fvisc_[d].capacity()) * sizeof(double);
   b += I.ordering.bytes() + I.boundary->bytes();
+  for (int d = 0; d < D; ++d) b += I.placedFrom[d].capacity() * sizeof(double);
   return b;
 }
 
