@@ -110,6 +110,14 @@ const std::vector<ParamRange>& paramRanges() {
          });
        },
        "a distance"},
+      {"probe.filter_cutoff", kNonNegative,
+       [](P p) {
+         return each(p.probes, [](const ProbeSpec& q, auto& v) {
+           if (q.type == ProbeSpec::Type::Pressure || q.type == ProbeSpec::Type::WallPressure)
+             v.push_back(q.filter_cutoff);
+         });
+       },
+       "a frequency (0: unfiltered)"},
       {"output.frame_interval", kNonNegative, [](P p) { return one(p.output.frame_interval); },
        "a time between frames (0: first and last only)"},
       {"output.probe_interval", kNonNegative, [](P p) { return one(p.output.probe_interval); },

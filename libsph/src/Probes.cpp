@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <numeric>
+#include <sph/Error.hpp>
 #include <sph/Geometry.hpp>
 #include <sph/Kernel.hpp>
 #include <sph/Probes.hpp>
@@ -168,6 +170,72 @@ std::vector<std::string> probeColumns(const CaseParams& params) {
   return names;
 }
 
+bool isSensor(const ProbeSpec& probe) {
+  return probe.type == ProbeSpec::Type::Pressure || probe.type == ProbeSpec::Type::WallPressure;
+}
+
+template <int D>
+double evaluateSensor(const Simulation<D>& sim, const ProbeSpec& pr) {
+  if (pr.type == ProbeSpec::Type::WallPressure) return wallPressure<D>(sim, pr);
+  const auto& P = sim.particles();
+  return interpolateFluid<D, 1>(sim, pointOf<D>(pr), [&](std::uint32_t j) {
+    return std::array<double, 1>{sim.eos().pressure(P.rho[j])};
+  })[0];
+}
+
+double SensorSeries::filter(double x, double dt) {
+  if (std::isnan(x)) {
+    primed_ = false;
+    return x;
+  }
+  if (cutoff_ > 0.0 && primed_) {
+    const double tau = 1.0 / (2.0 * std::numbers::pi * cutoff_);
+    y_ += -std::expm1(-dt / tau) * (x - y_);
+  } else {
+    y_ = x;
+  }
+  primed_ = true;
+  return y_;
+}
+
+double SensorSeries::seed(double x) { return filter(x, 0.0); }
+
+void SensorSeries::add(double x, double dt) {
+  const double y = filter(x, dt);
+  span_ += dt;
+  if (std::isnan(y)) return;
+  sum_ += y * dt;
+  weight_ += dt;
+  max_ = any_ ? std::max(max_, y) : y;
+  any_ = true;
+}
+
+double SensorSeries::mean() const {
+  return any_ && weight_ > 0.0 ? sum_ / weight_ : std::numeric_limits<double>::quiet_NaN();
+}
+
+double SensorSeries::max() const { return any_ ? max_ : std::numeric_limits<double>::quiet_NaN(); }
+
+void SensorSeries::reset() {
+  sum_ = weight_ = span_ = max_ = 0.0;
+  any_ = false;
+}
+
+std::vector<double> SensorSeries::state() const {
+  return {y_, primed_ ? 1.0 : 0.0, sum_, weight_, span_, max_, any_ ? 1.0 : 0.0};
+}
+
+void SensorSeries::setState(const std::vector<double>& s) {
+  if (s.size() != 7) throw Error("a sensor's state needs 7 numbers");
+  y_ = s[0];
+  primed_ = s[1] != 0.0;
+  sum_ = s[2];
+  weight_ = s[3];
+  span_ = s[4];
+  max_ = s[5];
+  any_ = s[6] != 0.0;
+}
+
 template <int D>
 std::vector<double> evaluateProbes(const Simulation<D>& sim) {
   const auto& P = sim.particles();
@@ -175,13 +243,9 @@ std::vector<double> evaluateProbes(const Simulation<D>& sim) {
   std::vector<double> out;
   for (const auto& pr : sim.params().probes) {
     switch (pr.type) {
-      case ProbeSpec::Type::Pressure: {
-        const auto p = interpolateFluid<D, 1>(sim, pointOf<D>(pr), [&](std::uint32_t j) {
-          return std::array<double, 1>{sim.eos().pressure(P.rho[j])};
-        });
-        out.push_back(p[0]);
+      case ProbeSpec::Type::Pressure:
+        out.push_back(evaluateSensor<D>(sim, pr));
         break;
-      }
       case ProbeSpec::Type::Velocity: {
         const auto v = interpolateFluid<D, D>(sim, pointOf<D>(pr), [&](std::uint32_t j) {
           std::array<double, D> u;
@@ -217,5 +281,7 @@ std::vector<double> evaluateProbes(const Simulation<D>& sim) {
 
 template std::vector<double> evaluateProbes<2>(const Simulation<2>&);
 template std::vector<double> evaluateProbes<3>(const Simulation<3>&);
+template double evaluateSensor<2>(const Simulation<2>&, const ProbeSpec&);
+template double evaluateSensor<3>(const Simulation<3>&, const ProbeSpec&);
 
 }  // namespace sph

@@ -179,8 +179,14 @@ const std::vector<std::pair<std::string, std::string>> kGate{
      "wetted = [\"xmin\", \"xmax\", \"ymin\"]\ncoupling = \"iqn_ils\""},
     {"frame_interval = 0.01", "frame_interval = 0.004"}};
 
-const std::vector<std::pair<std::string, std::string>> kBox{{"spacing = 0.005", "spacing = 0.01"},
-                                                            {"end_time = 4.0", "end_time = 0.15"}};
+// The box's tank also gets a filtered wall-pressure sensor on its bed:
+// the sensors' interval sums and filter state are part of the state.
+const std::vector<std::pair<std::string, std::string>> kBox{
+    {"spacing = 0.005", "spacing = 0.01"},
+    {"end_time = 4.0", "end_time = 0.15"},
+    {"[[probe]]\nname = \"surface_far\"",
+     "[[probe]]\nname = \"bed\"\ntype = \"wall_pressure\"\nposition = [0.05, 0.0]\n"
+     "filter_cutoff = 40.0\n\n[[probe]]\nname = \"surface_far\""}};
 
 }  // namespace
 

@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fsi/Case.hpp>
 #include <fsi/Coupler.hpp>
@@ -14,6 +16,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace {
 
@@ -321,6 +324,194 @@ TEST(Driver, TheRecommendedSetupIsTheDefault) {
   text.replace(text.find("setup = \"paper\"\n"), 16,
                "setup = \"paper\"\ndensity_diffusion = 0.05\n");
   EXPECT_EQ(fsi::parseFullCase(text, "paper.toml").fluid.numerics.density_diffusion, 0.05);
+}
+
+}  // namespace
+
+namespace {
+
+/// A 2D dam break in a tank whose water hits the far wall within the run:
+/// a wall-pressure sensor on that wall near the bed (its reading jumps at
+/// the impact) and a pressure probe in the reservoir.
+std::string sensorCase(double probeInterval, double cutoff) {
+  std::string text = R"([case]
+name = "sensors"
+dimension = 2
+[fluid]
+max_velocity = 3.0
+[numerics]
+spacing = 0.01
+end_time = 0.25
+[[fluid_block]]
+min = [0.0, 0.0]
+max = [0.1, 0.2]
+[[wall]]
+shape = "tank"
+min = [0.0, 0.0]
+max = [0.3, 0.3]
+[[probe]]
+name = "wall"
+type = "wall_pressure"
+position = [0.3, 0.02]
+radius = 0.02
+)";
+  if (cutoff > 0.0) text += "filter_cutoff = " + std::to_string(cutoff) + "\n";
+  text += R"([[probe]]
+name = "reservoir"
+type = "pressure"
+position = [0.05, 0.05]
+[[probe]]
+name = "level"
+type = "surface_height"
+position = [0.05]
+[output]
+probe_interval = )" +
+          std::to_string(probeInterval) + "\n";
+  return text;
+}
+
+struct Table {
+  std::vector<std::string> head;
+  std::vector<std::vector<double>> rows;
+  std::size_t col(const std::string& name) const {
+    const auto it = std::find(head.begin(), head.end(), name);
+    EXPECT_NE(it, head.end()) << name;
+    return static_cast<std::size_t>(it - head.begin());
+  }
+};
+
+Table readCsv(const fs::path& path) {
+  Table t;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::stringstream h(line);
+  for (std::string c; std::getline(h, c, ',');) t.head.push_back(c);
+  while (std::getline(in, line)) {
+    std::stringstream r(line);
+    std::vector<double> row;
+    for (std::string c; std::getline(r, c, ',');) row.push_back(std::stod(c));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+Table runSensors(double probeInterval, double cutoff, const std::string& tag) {
+  const fsi::Case c = fsi::parseFullCase(sensorCase(probeInterval, cutoff), "sensors.toml");
+  const fs::path out = scratch("sensors_" + tag);
+  fsi::RunOptions o;
+  o.output = out;
+  fsi::Driver run(c, o);
+  run.run();
+  Table t = readCsv(out / "sensors.csv");
+  // t and the two sensors' mean and max (the surface gauge is no sensor).
+  EXPECT_EQ(t.head, (std::vector<std::string>{"t", "wall_mean", "wall_max", "reservoir_mean",
+                                              "reservoir_max"}));
+  if (probeInterval == 0.0) {  // every step: the probes' samples, the steps' readings
+    const Table p = readCsv(out / "probes.csv");
+    t.rows.insert(t.rows.end(), p.rows.begin(), p.rows.end());  // (kept apart below)
+    t.head.push_back(std::to_string(p.rows.size()));
+  }
+  fs::remove_all(out);
+  return t;
+}
+
+// The sensors of sensors.csv are each step's reading, averaged and
+// maximised over the output interval. A run writing every step gives the
+// readings (probes.csv holds the same samples, the step's own); a run
+// writing every 10 ms, the same steps (the interval changes no step), must
+// give as each row's mean the time average of the readings over its
+// interval and as its max their largest, and stamp the row at the
+// interval's middle. The wall's reading jumps at the impact (t ~ 0.1 s),
+// where a sample every 10 ms misses its peak and the max does not. With a
+// 50 Hz filter the peak is lower.
+TEST(Sensors, IntervalMeanAndMaxAreOfEveryStepsReading) {
+  const Table every = runSensors(0.0, 0.0, "every");
+  const std::size_t nProbe = std::stoul(every.head.back());
+  const std::size_t nSensor = every.rows.size() - nProbe;
+  ASSERT_EQ(nSensor, nProbe);
+  ASSERT_GT(nProbe, 500u);
+  // probes.csv: t, wall, reservoir, level; sensors.csv: t, wall_mean, wall_max, reservoir_*.
+  std::vector<double> t, dt, wall, res;
+  for (std::size_t n = 0; n < nProbe; ++n) {
+    const auto& s = every.rows[n];
+    const auto& p = every.rows[nSensor + n];
+    t.push_back(p[0]);
+    dt.push_back(n == 0 ? 0.0 : p[0] - t[n - 1]);
+    wall.push_back(p[1]);
+    res.push_back(p[2]);
+    // Each row is its step's reading, stamped at the step's middle (the
+    // mean to rounding, y dt / dt, printed to 9 digits).
+    EXPECT_NEAR(s[1], p[1], 1e-8 * std::abs(p[1])) << "t = " << p[0];
+    EXPECT_EQ(s[2], p[1]);
+    EXPECT_NEAR(s[3], p[2], 1e-8 * std::abs(p[2]));
+    EXPECT_EQ(s[4], p[2]);
+    EXPECT_NEAR(s[0], p[0] - 0.5 * dt[n], 1e-9);  // (t printed to 9 digits)
+  }
+
+  const Table coarse = runSensors(0.01, 0.0, "coarse");
+  const std::size_t mean = coarse.col("wall_mean"), max = coarse.col("wall_max");
+  ASSERT_GE(coarse.rows.size(), 25u);
+  std::size_t n = 1;
+  double peakMax = 0.0, peakSample = 0.0;
+  for (std::size_t r = 1; r < coarse.rows.size(); ++r) {
+    double sum = 0.0, span = 0.0, hi = -1e300, sumR = 0.0, lo = 1e300;
+    const double t0 = t[n - 1];
+    // The steps of this interval: up to the first at or past its end.
+    for (; n < t.size(); ++n) {
+      sum += wall[n] * dt[n];
+      sumR += res[n] * dt[n];
+      span += dt[n];
+      hi = std::max(hi, wall[n]);
+      lo = std::min(lo, wall[n]);
+      if (t[n] >= 0.01 * static_cast<double>(r) - 1e-12) break;
+    }
+    ++n;
+    const auto& row = coarse.rows[r];
+    // The readings were printed to 9 digits and the steps' lengths come
+    // from times printed to 9 digits (1e-10 s on steps of ~1e-4 s): the
+    // averages agree to 1e-5 of the interval's spread plus 1e-7 of its size.
+    EXPECT_NEAR(row[mean], sum / span, 1e-5 * (hi - lo) + 1e-7 * std::abs(hi)) << "row " << r;
+    EXPECT_NEAR(row[coarse.col("reservoir_mean")], sumR / span, 1e-3) << "row " << r;
+    EXPECT_EQ(row[max], hi) << "row " << r;
+    EXPECT_NEAR(row[0], t0 + 0.5 * span, 1e-9);
+    peakMax = std::max(peakMax, row[max]);
+    peakSample = std::max(peakSample, wall[n - 1]);  // what a sample at the row's time reads
+  }
+  // The impact's peak: the interval maxima hold it, the samples every 10 ms
+  // need not (no bound on how much they miss; the max is at least theirs).
+  EXPECT_GE(peakMax, peakSample);
+  EXPECT_GT(peakMax, 2000.0);  // an impact well above the 0.02 m hydrostatic head's ~200 Pa
+
+  // Filtered at 50 Hz the readings' peak is lower (a low-pass cannot
+  // overshoot a signal that starts at rest), and the interval means of a
+  // slow reading (the reservoir) hardly move.
+  const Table filtered = runSensors(0.01, 50.0, "filtered");
+  double peakFiltered = 0.0;
+  for (const auto& row : filtered.rows) peakFiltered = std::max(peakFiltered, row[max]);
+  std::printf(
+      "sensors: %zu steps, %zu rows; wall peak: interval max %.0f Pa, sampled %.0f Pa, "
+      "50 Hz filtered %.0f Pa\n",
+      nProbe, coarse.rows.size(), peakMax, peakSample, peakFiltered);
+  EXPECT_LT(peakFiltered, peakMax);
+  EXPECT_GT(peakFiltered, 0.0);
+}
+
+// A filter on a probe that is not a sensor is an error naming the key.
+TEST(Sensors, AFilterOnAProbeThatIsNoSensorIsAnError) {
+  std::string text = sensorCase(0.01, 0.0);
+  text +=
+      "[[probe]]\nname = \"gauge\"\ntype = \"surface_height\"\nposition = [0.2]\n"
+      "filter_cutoff = 10.0\n";
+  try {
+    fsi::parseFullCase(text, "sensors.toml");
+    FAIL() << "accepted";
+  } catch (const std::exception& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("filter_cutoff"), std::string::npos) << m;
+    EXPECT_NE(m.find("sensors.toml"), std::string::npos) << m;
+    EXPECT_NE(m.find("surface_height"), std::string::npos) << m;
+  }
 }
 
 }  // namespace

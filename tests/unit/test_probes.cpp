@@ -3,6 +3,9 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
+#include <numbers>
+#include <sph/Error.hpp>
 #include <sph/Geometry.hpp>
 #include <sph/Probes.hpp>
 #include <sph/Simulation.hpp>
@@ -112,6 +115,94 @@ TEST(WallFaces, FoundOnTheWettedSideOnly) {
   EXPECT_FALSE(at(0.6, 0.205));  // beside the block's top face, not over it
   p.walls[0].open_top = false;
   EXPECT_TRUE(at(0.2, 0.5));
+}
+
+}  // namespace
+
+namespace {
+
+// A sensor's first-order low-pass filter, integrated exactly over each step
+// with the reading held: a unit step from 0 reaches 1 - exp(-t / tau) at
+// every step's end, whatever the steps' lengths (here irregular, from 1e-5
+// to 1.3e-3 s). Only rounding separates the two (1e-12).
+TEST(SensorSeries, StepResponseIsTheFirstOrderLawAtAnySteps) {
+  const double fc = 20.0, tau = 1.0 / (2.0 * std::numbers::pi * fc);
+  sph::SensorSeries s(fc);
+  EXPECT_EQ(s.seed(0.0), 0.0);
+  double t = 0.0, last = 0.0;
+  for (int n = 0; n < 400; ++n) {
+    const double dt = 1e-5 + 1.29e-3 * (0.5 + 0.5 * std::sin(1.7 * n));
+    s.add(1.0, dt);
+    t += dt;
+    // Over a one-step interval the mean and the maximum are the reading
+    // (the mean to rounding: y dt / dt).
+    EXPECT_NEAR(s.max(), 1.0 - std::exp(-t / tau), 1e-12) << "t = " << t;
+    EXPECT_DOUBLE_EQ(s.mean(), s.max());
+    last = s.max();
+    s.reset();
+  }
+  EXPECT_GT(t, 0.2);  // 25 tau: the filter has settled at the step's height
+  EXPECT_NEAR(last, 1.0, 1e-9);
+}
+
+// A sine through the filter: its amplitude falls by 1 / sqrt(1 + (f/fc)^2)
+// and its phase lags by atan(f/fc), the first-order transfer function. At
+// dt = 1e-4 s (omega dt = 0.006) the held reading's half-step delay changes
+// the gain by (omega dt)^2 / 8 ~ 5e-6: held to 1e-4.
+TEST(SensorSeries, SineLosesTheFirstOrderGain) {
+  for (double ratio : {0.5, 1.0, 3.0}) {  // f / fc
+    const double f = 10.0, fc = f / ratio, dt = 1e-4, w = 2.0 * std::numbers::pi * f;
+    sph::SensorSeries s(fc);
+    s.seed(0.0);
+    double hi = -1.0, t = 0.0;
+    for (int n = 1; n <= 20000; ++n) {  // 20 periods; the last 10 measured
+      t = n * dt;
+      s.add(std::sin(w * t), dt);
+      if (t > 1.0) hi = std::max(hi, s.max());
+      s.reset();
+    }
+    EXPECT_NEAR(hi, 1.0 / std::sqrt(1.0 + ratio * ratio), 1e-4) << "f/fc = " << ratio;
+  }
+}
+
+// Unfiltered, an interval's mean is the readings' time average (each
+// weighted by its step), its maximum the largest; steps without a reading
+// (NaN) count for the span only; reset() starts a new interval; the state
+// round-trips (a checkpoint).
+TEST(SensorSeries, IntervalMeanAndMaximumOfTheReadings) {
+  sph::SensorSeries s;
+  s.add(2.0, 0.1);
+  s.add(5.0, 0.3);
+  s.add(std::numeric_limits<double>::quiet_NaN(), 0.2);
+  s.add(-1.0, 0.1);
+  EXPECT_DOUBLE_EQ(s.mean(), (2.0 * 0.1 + 5.0 * 0.3 - 1.0 * 0.1) / 0.5);
+  EXPECT_EQ(s.max(), 5.0);
+  EXPECT_DOUBLE_EQ(s.span(), 0.7);
+  sph::SensorSeries copy;
+  copy.setState(s.state());
+  EXPECT_EQ(copy.mean(), s.mean());
+  EXPECT_EQ(copy.max(), s.max());
+  s.reset();
+  EXPECT_TRUE(std::isnan(s.mean()));
+  EXPECT_TRUE(std::isnan(s.max()));
+  s.add(std::numeric_limits<double>::quiet_NaN(), 0.1);
+  EXPECT_TRUE(std::isnan(s.max()));  // an interval with no reading
+  EXPECT_THROW(copy.setState({1.0, 2.0}), sph::Error);
+}
+
+// A filtered sensor that goes dry restarts at its next reading, not from
+// the value it held before (a pressure probe the water leaves and meets
+// again).
+TEST(SensorSeries, ADryStepRestartsTheFilter) {
+  sph::SensorSeries s(5.0);
+  s.seed(100.0);
+  s.add(std::numeric_limits<double>::quiet_NaN(), 0.01);
+  s.add(3.0, 0.01);
+  EXPECT_EQ(s.max(), 3.0);
+  s.reset();
+  s.add(4.0, 0.01);  // filtered from 3 now
+  EXPECT_GT(s.max(), 3.0);
+  EXPECT_LT(s.max(), 4.0);
 }
 
 }  // namespace

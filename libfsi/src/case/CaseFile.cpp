@@ -19,6 +19,7 @@
 #include <map>
 #include <optional>
 #include <sph/Geometry.hpp>
+#include <sph/Probes.hpp>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -276,6 +277,12 @@ void Reader::readProbes(const Table& top, sph::CaseParams& p) const {
              fmt::format("only allowed when type = \"wall_pressure\", not with type = \"{}\"",
                          *string(t, "type")));
     pr.radius = numberOr(t, "radius");
+    if (!sph::isSensor(pr))
+      forbid(t, "filter_cutoff",
+             fmt::format("only allowed when type = \"pressure\" or \"wall_pressure\" (the "
+                         "sensors), not with type = \"{}\"",
+                         *string(t, "type")));
+    pr.filter_cutoff = numberOr(t, "filter_cutoff");
     p.probes.push_back(pr);
   }
 }

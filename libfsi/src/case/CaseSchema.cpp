@@ -337,8 +337,9 @@ must hold the structure's motion.)"});
             "simulated time between particle frames; 0 = first and last only",
             lib("output.frame_interval")},
            {"probe_interval", T::Number, "0", "s",
-            "simulated time between rows of `probes.csv`, `diagnostics.csv` and the body loads; "
-            "0 = every step. A loads row is the average over the interval",
+            "simulated time between rows of `probes.csv`, `sensors.csv`, `diagnostics.csv` and "
+            "the body loads; 0 = every step. A loads row is the average over the interval, a "
+            "sensors row the interval's mean and maximum",
             lib("output.probe_interval")},
        },
        ""});
@@ -387,6 +388,12 @@ must hold the structure's motion.)"});
             "wall_pressure only: radius of the face patch averaged over (a sensor's radius); 0 = "
             "one dp",
             lib("probe.radius")},
+           {"filter_cutoff", T::Number, "0", "Hz",
+            "pressure and wall_pressure only (the sensors): cut-off frequency of the first-order "
+            "low-pass filter each step's reading passes before the interval mean and maximum of "
+            "`sensors.csv` (the sensor's bandwidth); 0 = unfiltered. `probes.csv` keeps the "
+            "unfiltered sample",
+            lib("probe.filter_cutoff")},
        },
        R"("Connected" fluid has at least two other fluid particles within 1.5 dp, so
 isolated droplets do not count. A probe with no fluid to measure (no fluid
@@ -412,10 +419,27 @@ loads are; in a settled tank it reads ρ g × depth at the face
 (`Hydrostatic.WallPressureProbesReadTheHydrostaticPressure`). Its
 `position` must lie on the wetted face of a `[[wall]]` (a tank's inner
 face, a block's outer face; not a gate) or within dp of it in the fluid,
-else `sphfsi check` names the key; the face is the nearest such one. It is
-a sample of the step it is written at, like every probe (not an average
-over `probe_interval`). Use `"pressure"` probes at least one dp off walls,
-for the pressure in the water.)"});
+else `sphfsi check` names the key; the face is the nearest such one. Use
+`"pressure"` probes at least one dp off walls, for the pressure in the
+water.
+
+**Sensors: `sensors.csv`.** `probes.csv` holds each probe's sample at
+the step its row is written at. The `"pressure"` and `"wall_pressure"`
+probes are also sensors, read at the end of every step and written to
+`sensors.csv` once per `output.probe_interval` as `<name>_mean`, the time
+average of the readings over the interval (each weighted by its step's
+length), and `<name>_max`, the largest of them: what an experiment's
+sensor gives when it is logged at the interval's rate, and peaks that a
+sample every interval would miss. A row is stamped at the middle of its
+interval, like the loads; the first (t = 0) is the initial reading. With
+`filter_cutoff` the readings first pass a first-order low-pass filter,
+y' = (x − y) / τ with τ = 1 / (2π f_c), integrated exactly over each step
+(a step in the pressure reaches 1 − e^(−t/τ) of its height after t); the
+filter starts at the first reading, and a step without one (`nan`, a dry
+`"pressure"` probe) restarts it at the next. The impulse of the pressure
+over a window, ∫ p dt, is the sum of `<name>_mean` times the interval
+over the window's rows, exactly: the means are the readings' time
+averages.)"});
 }
 
 }  // namespace parts

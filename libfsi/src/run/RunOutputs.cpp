@@ -148,6 +148,16 @@ RunOutputs<D>::RunOutputs(const Coupler<D>& c, const sph::CaseParams& fluid, Nod
     frames_.emplace(dir, fluid.name);
   const std::vector<std::string> names = sph::probeColumns(fluid);
   if (!names.empty()) probes_ = files_.csv(dir / "probes.csv", names);
+  std::vector<std::string> sensorCols;
+  for (std::size_t k = 0; k < fluid.probes.size(); ++k) {
+    const sph::ProbeSpec& pr = fluid.probes[k];
+    if (!sph::isSensor(pr)) continue;
+    sensorProbe_.push_back(k);
+    sensor_.emplace_back(pr.filter_cutoff);
+    sensorCols.push_back(pr.name + "_mean");
+    sensorCols.push_back(pr.name + "_max");
+  }
+  if (!sensorCols.empty()) sensors_ = files_.csv(dir / "sensors.csv", sensorCols);
   std::vector<std::string> diag{"dt",         "kinetic_energy", "fluid_mass",   "max_speed",
                                 "lost_fluid", "lost_boundary",  "boundary_gap", "penetrations"};
   if (!fluid.outflow.empty()) diag.push_back("outflow_fluid");  // a case with outflow faces
@@ -202,6 +212,32 @@ template <int D>
 void RunOutputs<D>::accumulate(double dt) {
   for (std::size_t k = 0; k < average_.size(); ++k) average_[k].add(c_.loads(k), dt);
   nodal_.accumulate(dt);
+  for (std::size_t k = 0; k < sensor_.size(); ++k)
+    sensor_[k].add(sph::evaluateSensor(c_.fluid(), fluid_.probes[sensorProbe_[k]]), dt);
+}
+
+// sensors.csv: per sensor its interval's mean and maximum (SensorSeries),
+// stamped at the middle of the interval; the first row (t = 0) the initial
+// reading, which also starts the filters.
+template <int D>
+void RunOutputs<D>::sampleSensors() {
+  if (!sensors_) return;
+  const double span = sensor_.front().span();
+  const double t = span > 0.0 ? c_.time() - 0.5 * span : c_.time();
+  std::vector<double> row;
+  for (std::size_t k = 0; k < sensor_.size(); ++k) {
+    sph::SensorSeries& s = sensor_[k];
+    if (span > 0.0) {
+      row.push_back(s.mean());
+      row.push_back(s.max());
+    } else {
+      const double y = s.seed(sph::evaluateSensor(c_.fluid(), fluid_.probes[sensorProbe_[k]]));
+      row.push_back(y);
+      row.push_back(y);
+    }
+    s.reset();
+  }
+  sensors_->row(t, row);
 }
 
 template <int D>
@@ -251,6 +287,7 @@ void RunOutputs<D>::sample() {
   nodal_.sample();
   const sph::Simulation<D>& sim = c_.fluid();
   if (probes_) probes_->row(sim.time(), sph::evaluateProbes(sim));
+  sampleSensors();
   const auto dg = sim.diagnostics();
   // The outflow column only where the case names outflow faces. (Built from
   // an array, not by push_back: GCC 12 at -O3 without -march=native reports a
@@ -286,6 +323,8 @@ void RunOutputs<D>::save(StateBag& bag) const {
   files_.save(bag);
   for (std::size_t k = 0; k < average_.size(); ++k)
     bag.put("run/loads_average/" + std::to_string(k), average_[k].sums());
+  for (std::size_t k = 0; k < sensor_.size(); ++k)
+    bag.put("run/sensor/" + std::to_string(k), sensor_[k].state());
   nodal_.save(bag);
   std::vector<double> ft;
   std::vector<std::int64_t> fp;
@@ -318,6 +357,8 @@ void RunOutputs<D>::restore(const StateBag& b) {
   frames_->resume(std::move(entries), static_cast<std::size_t>(b.int1("run/frames")));
   for (std::size_t k = 0; k < average_.size(); ++k)
     average_[k].setSums(b.real("run/loads_average/" + std::to_string(k), 19));
+  for (std::size_t k = 0; k < sensor_.size(); ++k)
+    sensor_[k].setState(b.real("run/sensor/" + std::to_string(k), 7));
   nodal_.restore(b);
 }
 

@@ -15,6 +15,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <sph/Probes.hpp>
 #include <sph/io/CsvWriter.hpp>
 #include <sph/io/FrameWriter.hpp>
 #include <string>
@@ -105,12 +106,17 @@ class RunOutputs {
   void openSolids(const std::filesystem::path& dir);
   void sampleBodies();
   void sampleSolids();
+  void sampleSensors();
   const Coupler<D>& c_;
   const sph::CaseParams& fluid_;
   NodalOutput<D>& nodal_;
   OutputFiles files_;
   std::optional<sph::io::FrameWriter> frames_;
-  std::unique_ptr<sph::io::CsvWriter> probes_, diagnostics_;
+  std::unique_ptr<sph::io::CsvWriter> probes_, diagnostics_, sensors_;
+  // The probes that are sensors (their indices in the case's list) and
+  // their series since the last row.
+  std::vector<std::size_t> sensorProbe_;
+  std::vector<sph::SensorSeries> sensor_;
   // Per structure: its loads (CSV, HDF5) and, for a rigid body, its motion.
   std::vector<std::unique_ptr<sph::io::CsvWriter>> loads_, motion_;
   std::vector<std::unique_ptr<LoadsH5>> h5_;

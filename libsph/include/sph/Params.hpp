@@ -106,6 +106,10 @@ struct ProbeSpec {
   double min_height = 0.0;  ///< Front: ignore fluid below this height
   /// WallPressure: radius of the face patch averaged over [m]; 0 = one dp.
   double radius = 0.0;
+  /// Pressure, WallPressure (the sensors): cut-off of the first-order
+  /// low-pass filter the every-step reading passes before its interval mean
+  /// and maximum [Hz]; 0 = unfiltered.
+  double filter_cutoff = 0.0;
 };
 
 /// A face of the domain box: its axis (0 = x, 1 = y, 2 = z) and side.
