@@ -139,9 +139,11 @@ Particles<D> buildParticles(const CaseParams& p, const Murnaghan& eos) {
     return std::max(eos.rho0, eos.density(eos.rho0 * g * (top - pos[D - 1])));
   };
 
-  for (const auto& w : p.walls) {
+  for (std::size_t k = 0; k < p.walls.size(); ++k) {
+    const WallSpec& w = p.walls[k];
     const auto n = siteCounts<D>(w.box, dp);
     const long L = w.layers;
+    const std::int32_t group = w.name.empty() ? -1 : loadedWallGroup(k);
     if (w.shape == WallSpec::Shape::Tank) {
       std::array<long, D> lo, hi;
       for (int d = 0; d < D; ++d) {
@@ -152,7 +154,8 @@ Particles<D> buildParticles(const CaseParams& p, const Murnaghan& eos) {
       lattice<D>(w.box, dp, lo, hi, [&](const std::array<double, D>& pos, const auto& i) {
         bool out = false;
         for (int d = 0; d < D; ++d) out = out || i[d] < 0 || i[d] >= n[d];
-        if (out) P.push(pos, wallDensity(pos), mass, Kind::Wall, -1, ghostOutside<D>(w.box, pos));
+        if (out)
+          P.push(pos, wallDensity(pos), mass, Kind::Wall, group, ghostOutside<D>(w.box, pos));
       });
     } else {
       std::array<long, D> lo{};
@@ -160,7 +163,7 @@ Particles<D> buildParticles(const CaseParams& p, const Murnaghan& eos) {
         bool shell = false;
         for (int d = 0; d < D; ++d) shell = shell || i[d] < L || i[d] >= n[d] - L;
         if (shell)
-          P.push(pos, wallDensity(pos), mass, Kind::Wall, -1, ghostInsideBox<D>(w.box, pos));
+          P.push(pos, wallDensity(pos), mass, Kind::Wall, group, ghostInsideBox<D>(w.box, pos));
       });
     }
   }

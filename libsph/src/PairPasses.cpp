@@ -99,6 +99,15 @@ class Passes final : public PairPasses<D> {
                   Real g2;
                   pts.drho[i] = densityRate<D, true, false, true>(kern, pc, B, ti, &g2);
                   gap2 = std::min(gap2, g2);
+                  if (pts.group[i] <= -2) {  // a named wall's: the fluid's force on it
+                    // (its density rate stays the wall's own, bit for bit)
+                    double ap[D], av[D], drho;
+                    structureRates<D>(kern, pc, B, ti, ap, av, drho, g2);
+                    for (int d = 0; d < D; ++d) {
+                      fpress[d][i] = pts.mass[i] * ap[d];
+                      fvisc[d][i] = pts.mass[i] * av[d];
+                    }
+                  }
                   continue;
                 }
                 batch.add(i);

@@ -47,7 +47,7 @@ struct Simulation<D>::Impl {
   OrderingScratch ordering;
   std::unique_ptr<BoundaryModel<D>> boundary;
   std::uint64_t layout = 0;  // numbers the particles' order (PairPasses::pack)
-  bool structures = false;   // any structure particle (set by init and restoreState)
+  bool structures = false;   // any loaded particle, Particles::isLoaded (init, restoreState)
   // The structure particles' velocities before placeStructure() (v^n),
   // in particle order.
   std::array<std::vector<double>, D> placedFrom;
@@ -105,9 +105,9 @@ void kickFluid(Particles<D>& P, double h) {
 
 template <int D>
 bool anyStructure(const Particles<D>& P) {
-  return std::any_of(P.kind.begin(), P.kind.end(), [](std::int32_t k) {
-    return k == static_cast<std::int32_t>(Kind::Structure);
-  });
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.isLoaded(i)) return true;
+  return false;
 }
 }  // namespace
 
@@ -214,7 +214,8 @@ void Simulation<D>::computeRates() {
   std::optional<Lap> lap(std::in_place, times_.pack);
   I.passes->pack(pts_, &eos_, I.layout);
   lap.emplace(times_.rates);
-  // Zero except where a structure particle sees fluid; none without one.
+  // Zero except where a loaded particle (a structure's, a named wall's)
+  // sees fluid; none without one.
   const bool structures = I.structures;
   for (int d = 0; d < D; ++d) {
     fpress_[d].assign(structures ? n : 0, 0.0);

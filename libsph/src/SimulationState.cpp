@@ -98,19 +98,25 @@ void Simulation<D>::restoreState(const StateArrays& in) {
     }
   }
   const std::int64_t gates = static_cast<std::int64_t>(params_.gates.size());
+  auto namedWall = [&](std::int32_t g) {
+    const std::int64_t w = loadedWallOf(g);
+    return w >= 0 && w < static_cast<std::int64_t>(params_.walls.size()) &&
+           !params_.walls[static_cast<std::size_t>(w)].name.empty();
+  };
   bool structures = false;
   for (std::size_t i = 0; i < n; ++i) {
     const std::int32_t k = P.kind[i], g = P.group[i];
-    const bool ok = (k == kFluidKind && g == -1) ||
-                    (k == static_cast<std::int32_t>(Kind::Wall) && g >= -1 && g < gates) ||
-                    (k == kStructureKind && g >= 0);
+    const bool ok =
+        (k == kFluidKind && g == -1) ||
+        (k == static_cast<std::int32_t>(Kind::Wall) && ((g >= -1 && g < gates) || namedWall(g))) ||
+        (k == kStructureKind && g >= 0);
     if (!ok)
       throw Error("the fluid's state: particle " + std::to_string(i) + " has kind " +
                   std::to_string(k) + " and group " + std::to_string(g) + ", not one of this case");
     if (P.id[i] < 0)
       throw Error("the fluid's state: particle " + std::to_string(i) + " has id " +
                   std::to_string(P.id[i]));
-    structures = structures || k == kStructureKind;
+    structures = structures || P.isLoaded(i);
   }
   if (structures && st.fpress[0].empty())
     throw Error("the fluid's state has structure particles but no forces on them");

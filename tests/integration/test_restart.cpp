@@ -179,10 +179,12 @@ const std::vector<std::pair<std::string, std::string>> kGate{
      "wetted = [\"xmin\", \"xmax\", \"ymin\"]\ncoupling = \"iqn_ils\""},
     {"frame_interval = 0.01", "frame_interval = 0.004"}};
 
-// The box's tank also gets a filtered wall-pressure sensor on its bed:
-// the sensors' interval sums and filter state are part of the state.
+// The box's tank also gets a filtered wall-pressure sensor on its bed (the
+// sensors' interval sums and filter state are part of the state) and a
+// name (its loads, loads/tank.csv, are averaged like the body's).
 const std::vector<std::pair<std::string, std::string>> kBox{
     {"spacing = 0.005", "spacing = 0.01"},
+    {"shape = \"tank\"", "shape = \"tank\"\nname = \"tank\""},
     {"end_time = 4.0", "end_time = 0.15"},
     {"[[probe]]\nname = \"surface_far\"",
      "[[probe]]\nname = \"bed\"\ntype = \"wall_pressure\"\nposition = [0.05, 0.0]\n"

@@ -86,7 +86,7 @@ TEST(CaseFile, UnknownKeyInArrayEntry) {
                "[[wall]]\nshape = \"block\"\nmin = [0, 0]\nmax = [2, 1]\nlayrs = 2\n");
   EXPECT_CONTAINS(errorOf(text), at(text, "layrs") +
                                      "1: error: unknown key 'wall[2].layrs' in [[wall]] (known: "
-                                     "shape, min, max, layers, open_top)");
+                                     "name, shape, min, max, layers, open_top)");
 }
 
 TEST(CaseFile, WrongType) {

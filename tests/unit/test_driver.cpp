@@ -515,3 +515,111 @@ TEST(Sensors, AFilterOnAProbeThatIsNoSensorIsAnError) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string withReplaced(std::string text, const std::string& from, const std::string& to) {
+  const auto k = text.find(from);
+  EXPECT_NE(k, std::string::npos) << from;
+  if (k != std::string::npos) text.replace(k, from.size(), to);
+  return text;
+}
+
+// A named wall's loads are the fluid's: in a settled tank the walls carry
+// the water's weight, m g downward, and no net sideways force. Averaged
+// over the last 0.5 s of 2 s (the column's remaining acoustic oscillation
+// is ~1 % of the bed pressure).
+TEST(WallLoads, ASettledTankCarriesTheWatersWeight) {
+  const std::string text = withReplaced(
+      withReplaced(slurp(fs::path(SPHFSI_SOURCE_DIR) / "data/cases/hydrostatic2d.toml"),
+                   "shape = \"tank\"", "shape = \"tank\"\nname = \"tank\""),
+      "spacing = 0.005", "spacing = 0.01");
+  const fsi::Case c = fsi::parseFullCase(text, "hydrostatic2d.toml");
+  const fs::path out = scratch("wall_loads");
+  fsi::RunOptions o;
+  o.output = out;
+  fsi::Driver run(c, o);
+  run.run();
+  const Table L = readCsv(out / "loads" / "tank.csv");
+  ASSERT_TRUE(fs::exists(out / "loads" / "tank.h5"));
+  const double m = run.coupler<2>().fluid().diagnostics().fluid_mass, g = 9.81;
+  double fx = 0.0, fy = 0.0, fyP = 0.0, mz = 0.0;
+  int n = 0;
+  for (const auto& row : L.rows)
+    if (row[0] >= 1.5) {
+      fx += row[L.col("Fx")], fy += row[L.col("Fy")], fyP += row[L.col("Fy_pressure")];
+      mz += row[L.col("Mz")], ++n;
+    }
+  ASSERT_GT(n, 10);
+  fx /= n, fy /= n, fyP /= n, mz /= n;
+  std::printf("tank: Fx %.2f N/m, Fy %.2f N/m (pressure %.2f), weight m g = %.2f N/m, Mz %.3f\n",
+              fx, fy, fyP, m * g, mz);
+  // 3 %: the hydrostatic bounds (weak compressibility ~0.5 %, the start-up
+  // sloshing's remainder); the water at rest exerts no shear, and the two
+  // side walls' pushes cancel, to 1 % of the weight.
+  EXPECT_NEAR(fy, -m * g, 0.03 * m * g);
+  EXPECT_NEAR(fx, 0.0, 0.01 * m * g);
+  EXPECT_NEAR(fy - fyP, 0.0, 0.01 * m * g);
+  // The weight acts at the tank's centre line: no moment about its box's centre
+  // (1 % of m g times the half width).
+  EXPECT_NEAR(mz, 0.0, 0.01 * m * g * 0.2);
+  fs::remove_all(out);
+}
+
+// Naming a wall adds its loads and changes nothing else: every other file
+// of the run (probes, sensors, diagnostics, frames) is the same byte for
+// byte.
+TEST(WallLoads, NamingAWallChangesNothingElse) {
+  const std::string plain = sensorCase(0.01, 0.0);
+  const std::string named =
+      withReplaced(plain, "shape = \"tank\"", "shape = \"tank\"\nname = \"w\"");
+  std::vector<fs::path> dirs;
+  for (const std::string* text : {&plain, &named}) {
+    const fsi::Case c = fsi::parseFullCase(*text, "sensors.toml");
+    dirs.push_back(scratch(dirs.empty() ? "plain" : "named"));
+    fsi::RunOptions o;
+    o.output = dirs.back();
+    fsi::Driver(c, o).run();
+  }
+  int compared = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dirs[0])) {
+    if (!e.is_regular_file() || e.path().parent_path().filename() == "checkpoints") continue;
+    const fs::path rel = fs::relative(e.path(), dirs[0]);
+    EXPECT_EQ(slurp(e.path()), slurp(dirs[1] / rel)) << rel;
+    ++compared;
+  }
+  EXPECT_GE(compared, 5);
+  EXPECT_TRUE(fs::exists(dirs[1] / "loads" / "w.csv"));
+  // The wall was hit: its loads are not zero.
+  const Table L = readCsv(dirs[1] / "loads" / "w.csv");
+  double peak = 0.0;
+  for (const auto& row : L.rows) peak = std::max(peak, std::abs(row[L.col("Fx")]));
+  EXPECT_GT(peak, 1.0);
+  for (const fs::path& d : dirs) fs::remove_all(d);
+}
+
+// Walls, bodies and solids share one namespace (loads/<name>.csv).
+TEST(WallLoads, AWallAndABodyOfOneNameAreAnError) {
+  std::string text =
+      withReplaced(sensorCase(0.01, 0.0), "shape = \"tank\"", "shape = \"tank\"\nname = \"b\"");
+  text +=
+      "[[body]]\nname = \"b\"\nshape = \"box\"\nmin = [0.2, 0.0]\nmax = [0.25, 0.05]\n"
+      "density = 500.0\n";
+  try {
+    fsi::parseFullCase(text, "sensors.toml");
+    FAIL() << "accepted";
+  } catch (const std::exception& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("body[0].name"), std::string::npos) << m;
+    EXPECT_NE(m.find("share one namespace"), std::string::npos) << m;
+  }
+}
+
+}  // namespace

@@ -158,6 +158,13 @@ void Reader::readWalls(const Table& top, sph::CaseParams& p) const {
       forbid(t, "open_top", "only allowed when shape = \"tank\", not with shape = \"block\"");
     }
     w.open_top = booleanOr(t, "open_top");
+    if (t.get("name") != nullptr) {
+      std::vector<std::string> taken;
+      for (const sph::WallSpec& other : p.walls)
+        if (!other.name.empty()) taken.push_back(other.name);
+      w.name = uniqueName(t, "names the loads file loads/<name>.csv", taken, "wall name",
+                          " (walls, bodies and solids share one namespace)");
+    }
     p.walls.push_back(w);
   }
 }
@@ -310,6 +317,8 @@ Case Reader::read(const toml::table& top_table) {
   readBodies(top, c);
   std::vector<std::string> names;
   for (const fsi::BodySpec& b : c.bodies) names.push_back(b.name);
+  for (const sph::WallSpec& w : p.walls)
+    if (!w.name.empty()) names.push_back(w.name);
   c.solids = readSolids(top, file_, dim_, p, names);
   readLoadMeshes(top, c);
   readPetsc(top, c);

@@ -239,6 +239,10 @@ block's `min` or `max` (`sphfsi check` says so before a run).)"});
        "zero or more",
        "fixed boundary particles",
        {
+           {"name", T::String, "", "",
+            "`[A-Za-z0-9_]+`, unique among walls, bodies and solids: the fluid's loads on the "
+            "wall go to `loads/<name>.csv` (below); unnamed walls get none",
+            kAny},
            {"shape",
             T::Choice,
             "",
@@ -259,12 +263,17 @@ block's `min` or `max` (`sphfsi check` says so before a run).)"});
        R"(Wall particles carry density and pressure as `numerics.boundary` says; the
 fluid feels them through eq. (5).
 
-**A `[[wall]]` gets no loads**, a `shape = "block"` obstacle included: the
-fluid's force on it is not summed or written anywhere. For the force on an
-obstacle, make it a `[[body]]` with every DOF fixed, as the column of
-`data/cases/yeh_petroff3d.toml` is: `fixed = ["x", "y", "z", "rx", "ry",
-"rz"]` in 3D, `fixed = ["x", "y", "rz"]` in 2D. It then stays where it is
-and writes `loads/<name>.csv`.)"});
+**Loads on a wall.** A named `[[wall]]` writes `loads/<name>.csv` and
+`loads/<name>.h5` as a `[[body]]` does (the same columns: `t, Fx, Fy, Fz,
+Mx, My, Mz`, then the `_pressure` and `_viscous` parts; each row the mean
+since the last, stamped at the middle of its interval; the first row the
+initial loads): the fluid's total force on the wall's particles, each the
+sum of the pair forces of eq. (5) its fluid neighbours exert on it, the
+same sums a body's loads are, and the moment about the centre of the
+wall's box (`(min + max) / 2`). A tank's loads are those on its floor and
+sides together; for the force on one obstacle, make it a `shape =
+"block"` wall of its own. Naming a wall changes nothing else of the run:
+its particles' density and the fluid's motion stay the same bit for bit.)"});
   s.push_back(
       {"gate",
        true,

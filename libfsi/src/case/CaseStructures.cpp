@@ -33,7 +33,10 @@ void Reader::readBodies(const Table& top, Case& c) const {
     fsi::BodySpec b;
     std::vector<std::string> taken;
     for (const auto& other : c.bodies) taken.push_back(other.name);
-    b.name = uniqueName(t, "names the loads file loads/<name>.csv", taken, "body name");
+    for (const sph::WallSpec& w : c.fluid.walls)
+      if (!w.name.empty()) taken.push_back(w.name);
+    b.name = uniqueName(t, "names the loads file loads/<name>.csv", taken, "name",
+                        " (walls, bodies and solids share one namespace)");
     const auto shape = choice(t, "shape");
     if (!shape) missing(t, "shape", "\"box\" or \"cylinder\"");
     if (*shape == 0) {

@@ -74,7 +74,7 @@ fsi::SolidSpec SolidReader::read(const Table& t, const sph::CaseParams& fluid,
   fsi::SolidSpec s;
   fsi::SolidParams& p = s.solid;
   p.name = uniqueName(t, "names the solid's outputs and its PETSc options prefix", names, "name",
-                      " (bodies and solids share one namespace)");
+                      " (walls, bodies and solids share one namespace)");
   names.push_back(p.name);
   p.mesh = mesh(t);
   static constexpr fsi::MaterialParams::Model models[] = {

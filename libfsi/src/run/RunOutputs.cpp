@@ -176,7 +176,9 @@ RunOutputs<D>::RunOutputs(const Coupler<D>& c, const sph::CaseParams& fluid, Nod
 // are the state at the sample time.
 template <int D>
 void RunOutputs<D>::openBodies(const fs::path& dir) {
-  if (c_.structureCount() == 0) return;
+  for (std::size_t w = 0; w < fluid_.walls.size(); ++w)
+    if (!fluid_.walls[w].name.empty()) namedWall_.push_back(w);
+  if (c_.structureCount() + namedWall_.size() == 0) return;
   fs::create_directories(dir / "loads");
   std::vector<std::string> cols;
   for (const char* suffix : {"", "_pressure", "_viscous"})
@@ -191,7 +193,51 @@ void RunOutputs<D>::openBodies(const fs::path& dir) {
     if (k < c_.bodyCount())
       motion_.push_back(files_.csv(dir / "loads" / (name + "_motion.csv"), motion));
   }
-  average_.resize(c_.structureCount());
+  for (std::size_t w : namedWall_) {
+    const std::string& name = fluid_.walls[w].name;
+    loads_.push_back(files_.csv(dir / "loads" / (name + ".csv"), cols));
+    h5_.push_back(files_.h5(dir / "loads" / (name + ".h5"), cols));
+  }
+  average_.resize(loads_.size());
+}
+
+// A named wall's loads: the fluid's forces on its particles (the pair sums
+// the evaluation kept for them, sph::Particles::isLoaded) summed, and their
+// moment about the centre of the wall's box.
+template <int D>
+BodyLoads RunOutputs<D>::loadsOf(std::size_t k) const {
+  if (k < c_.structureCount()) return c_.loads(k);
+  const std::size_t w = namedWall_[k - c_.structureCount()];
+  const sph::Box& box = fluid_.walls[w].box;
+  const std::int32_t group = sph::loadedWallGroup(w);
+  const sph::Simulation<D>& sim = c_.fluid();
+  const auto& P = sim.particles();
+  const auto& fp = sim.structurePressureForce();
+  const auto& fv = sim.structureViscousForce();
+  BodyLoads L;
+  auto add = [](const Vec3& r, const Vec3& f, Vec3& force, Vec3& moment) {
+    for (int d = 0; d < 3; ++d) force[d] += f[d];
+    moment[0] += r[1] * f[2] - r[2] * f[1];
+    moment[1] += r[2] * f[0] - r[0] * f[2];
+    moment[2] += r[0] * f[1] - r[1] * f[0];
+  };
+  if (!fp[0].empty())
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.group[i] != group || P.kind[i] != static_cast<std::int32_t>(sph::Kind::Wall)) continue;
+      Vec3 r{}, a{}, b{};
+      for (int d = 0; d < D; ++d) {
+        r[d] = P.x[d][i] - 0.5 * (box.min[d] + box.max[d]);
+        a[d] = fp[d][i];
+        b[d] = fv[d][i];
+      }
+      add(r, a, L.force_pressure, L.moment_pressure);
+      add(r, b, L.force_viscous, L.moment_viscous);
+    }
+  for (int d = 0; d < 3; ++d) {
+    L.force[d] = L.force_pressure[d] + L.force_viscous[d];
+    L.moment[d] = L.moment_pressure[d] + L.moment_viscous[d];
+  }
+  return L;
 }
 
 // Per elastic solid: solids/<name>.csv (its kinetic and strain energy, and
@@ -210,7 +256,7 @@ void RunOutputs<D>::openSolids(const fs::path& dir) {
 
 template <int D>
 void RunOutputs<D>::accumulate(double dt) {
-  for (std::size_t k = 0; k < average_.size(); ++k) average_[k].add(c_.loads(k), dt);
+  for (std::size_t k = 0; k < average_.size(); ++k) average_[k].add(loadsOf(k), dt);
   nodal_.accumulate(dt);
   for (std::size_t k = 0; k < sensor_.size(); ++k)
     sensor_[k].add(sph::evaluateSensor(c_.fluid(), fluid_.probes[sensorProbe_[k]]), dt);
@@ -245,7 +291,7 @@ void RunOutputs<D>::sampleBodies() {
   for (std::size_t k = 0; k < loads_.size(); ++k) {
     LoadsAverage& avg = average_[k];
     const bool mean = avg.span() > 0.0;
-    const BodyLoads L = mean ? avg.mean() : c_.loads(k);
+    const BodyLoads L = mean ? avg.mean() : loadsOf(k);
     const double t = mean ? c_.time() - 0.5 * avg.span() : c_.time();
     avg.reset();
     std::vector<double> row;

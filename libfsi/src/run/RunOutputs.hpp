@@ -107,6 +107,8 @@ class RunOutputs {
   void sampleBodies();
   void sampleSolids();
   void sampleSensors();
+  /// Series k's loads now: structure k's, or past them the named walls'.
+  BodyLoads loadsOf(std::size_t k) const;
   const Coupler<D>& c_;
   const sph::CaseParams& fluid_;
   NodalOutput<D>& nodal_;
@@ -118,7 +120,10 @@ class RunOutputs {
   std::vector<std::size_t> sensorProbe_;
   std::vector<sph::SensorSeries> sensor_;
   // Per structure: its loads (CSV, HDF5) and, for a rigid body, its motion.
+  // The named walls (their indices in the fluid's list) follow the
+  // structures in loads_, h5_ and average_.
   std::vector<std::unique_ptr<sph::io::CsvWriter>> loads_, motion_;
+  std::vector<std::size_t> namedWall_;
   std::vector<std::unique_ptr<LoadsH5>> h5_;
   std::vector<LoadsAverage> average_;
   // Per solid: its energies and probes.

@@ -71,6 +71,9 @@ struct FluidBlock {
 
 /// Walls are boundary particles on a lattice of spacing dp.
 struct WallSpec {
+  /// Non-empty: the fluid's force on the wall's particles is summed
+  /// (Simulation::structurePressureForce) and written as its loads.
+  std::string name;
   enum class Shape {
     Tank,  ///< particles outside `box` (the inner, wetted volume), `layers` thick
     Block  ///< particles inside `box`, within `layers` of its surface (full if thick)

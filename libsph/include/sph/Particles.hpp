@@ -11,6 +11,13 @@ namespace sph {
 /// What a particle is. Written to output frames as the integer array `kind`.
 enum class Kind : std::int32_t { Fluid = 0, Wall = 1, Structure = 2 };
 
+/// Particles::group of the particles of wall w (CaseParams::walls) when
+/// the wall is named: its loads are summed. -1 is an unnamed wall's, >= 0
+/// a gate's.
+constexpr std::int32_t loadedWallGroup(std::size_t w) { return -2 - static_cast<std::int32_t>(w); }
+/// The wall of a group loadedWallGroup() gave; -1 for any other group.
+constexpr std::int64_t loadedWallOf(std::int32_t group) { return group <= -2 ? -2 - group : -1; }
+
 /// Structure of arrays; every field has size() entries. Walls and gates are
 /// boundary particles (dynamic boundary): they carry density and pressure,
 /// their motion is prescribed.
@@ -24,12 +31,15 @@ struct Particles {
   /// placed structure particle's over the last step (the generalized wall
   /// reads it); zero for walls and gates.
   std::array<std::vector<double>, D> a;
-  std::vector<double> rho;          ///< density [kg/m^3]
-  std::vector<double> drho;         ///< density rate [kg/m^3/s]
-  std::vector<double> mass;         ///< [kg]
-  std::vector<std::int32_t> kind;   ///< Kind as integer
-  std::vector<std::int32_t> group;  ///< gate index (walls) or body index (structure), else -1
-  std::vector<std::int64_t> id;     ///< stable identifier, 0-based at creation
+  std::vector<double> rho;         ///< density [kg/m^3]
+  std::vector<double> drho;        ///< density rate [kg/m^3/s]
+  std::vector<double> mass;        ///< [kg]
+  std::vector<std::int32_t> kind;  ///< Kind as integer
+  /// Walls: the gate's index, or loadedWallGroup(w) for the particles of
+  /// a named [[wall]] w (whose loads are summed), else -1; structures: the
+  /// body's index; fluid: -1.
+  std::vector<std::int32_t> group;
+  std::vector<std::int64_t> id;  ///< stable identifier, 0-based at creation
   /// Boundary particles: x_ghost - x, the offset to the mirror image of the
   /// particle through the wetted surface (modified dynamic boundary, mDBC);
   /// zero for fluid and for boundary particles without one.
@@ -63,6 +73,11 @@ struct Particles {
   }
   bool isStructure(std::size_t i) const {
     return kind[i] == static_cast<std::int32_t>(Kind::Structure);
+  }
+  /// A structure particle or a named wall's: the evaluation sums the
+  /// fluid's force on it.
+  bool isLoaded(std::size_t i) const {
+    return isStructure(i) || (kind[i] == static_cast<std::int32_t>(Kind::Wall) && group[i] <= -2);
   }
 
   /// Applies f(name, field) to every field, by its name ("x0", "v1",

@@ -244,9 +244,10 @@ class Simulation {
   void saveState(StateArrays& out) const;
   void restoreState(const StateArrays& in);
 
-  /// Fluid forces on the structure particles (kind Structure) from the last
-  /// rate evaluation, indexed like particles() and zero for the others
-  /// [N; N/m in 2D]; empty when no particle is of kind Structure: the
+  /// Fluid forces on the loaded particles (Particles::isLoaded: kind
+  /// Structure, and the particles of a named [[wall]]) from the last rate
+  /// evaluation, indexed like particles() and zero for the others
+  /// [N; N/m in 2D]; empty when no particle is loaded: the
   /// pressure part, and the viscous part (artificial plus laminar). Each is minus the sum of the
   /// pair forces the particle exerts on its fluid neighbours (Newton's third law, term by term).
   const std::array<std::vector<double>, D>& structurePressureForce() const { return fpress_; }
