@@ -16,13 +16,21 @@ docs/validation/buchner2d.md and lobovsky3d.md: the arrival (first T >= 2
 at which p/(rho0 g H) reaches 0.1), the impact peak (the largest value over
 2 <= T < 3.5) and the sustained pressure after it (the mean over
 4 <= T < 5.5, before the plunging jet's return), each with the run's
-difference from the experiment's. Uses Debian's python3.
+difference from the experiment's, and the impulse of the impact (the
+integral of p/(rho0 g H) over the impact window, in T).
+
+A run's series are its sensors' interval means (sensors.csv,
+`<sensor>_mean`: the time average of every step's reading over each
+output interval, 1 ms in lobovsky3d, 2 ms in buchner2d), and the impact
+peak is also given as the largest single step's reading (`<sensor>_max`).
+A run written before sensors.csv existed is read from probes.csv (a
+sample each interval) and says so. Uses Debian's python3.
 """
 import argparse
 import math
 import os
 
-from series import read_series
+from series import read_header, read_series
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.join(HERE, "..", "data", "validation")
@@ -47,13 +55,33 @@ def reference(case):
     return {k: sorted(v) for k, v in out.items()}
 
 
-def run_series(run, col):
-    path = os.path.join(run, "probes.csv")
-    if not os.path.exists(path):
-        raise SystemExit(f"{run}: no probes.csv")
-    t, p = read_series(path, col, drop_nan=True)
+def run_series(run, col, which="mean"):
+    """[(T, p/(rho g H))] of a run's sensor: its interval means (or, with
+    which = "max", maxima) from sensors.csv, else its samples from
+    probes.csv (an older run, or a probe that is no sensor)."""
+    sensors = os.path.join(run, "sensors.csv")
+    if os.path.exists(sensors) and f"{col}_{which}" in read_header(sensors):
+        path, name = sensors, f"{col}_{which}"
+    else:
+        path, name = os.path.join(run, "probes.csv"), col
+        if which != "mean":
+            return []
+        if not os.path.exists(path):
+            raise SystemExit(f"{run}: no sensors.csv or probes.csv")
+        print(f"({run}: {col} from probes.csv, one sample per interval)")
+    t, p = read_series(path, name, drop_nan=True)
     scale = math.sqrt(G / H)
     return [(a * scale, b / (RHO0 * G * H)) for a, b in zip(t, p)]
+
+
+def impulse(s, lo, hi):
+    """The integral of p over lo <= T < hi (trapezoids between the points;
+    for interval means this is the integral of the readings to within the
+    window's two end intervals)."""
+    v = [(t, p) for t, p in s if lo <= t < hi]
+    if len(v) < 2:
+        return float("nan")
+    return sum(0.5 * (p0 + p1) * (t1 - t0) for (t0, p0), (t1, p1) in zip(v, v[1:]))
 
 
 def mean(s, lo, hi):
@@ -105,6 +133,14 @@ def main():
         print(f"impact peak    {ep:8.3f}   "
               + " ".join(f"{peak(s, *IMPACT)[0]:8.3f} ({rel(peak(s, *IMPACT)[0], ep)}) "
                          f"at T {peak(s, *IMPACT)[1]:.2f}" for s in sims) + f"   (exp at T {et:.2f})")
+        maxima = [run_series(r, col, "max") for r in a.runs]
+        print("peak reading   " + " " * 11 + " ".join(
+            f"{peak(m, *IMPACT)[0]:8.3f} ({rel(peak(m, *IMPACT)[0], ep)})" if m else "     n/a"
+            for m in maxima) + "   (the largest step's reading)")
+        ei = impulse(exp, *IMPACT)
+        print(f"impulse        {ei:8.3f}   "
+              + " ".join(f"{impulse(s, *IMPACT):8.3f} ({rel(impulse(s, *IMPACT), ei)})"
+                         for s in sims) + "   (integral of p/(rho g H) dT over the impact window)")
         print(f"sustained      {em:8.3f}   "
               + " ".join(f"{mean(s, *SUSTAINED):8.3f} ({rel(mean(s, *SUSTAINED), em)})"
                          for s in sims))

@@ -202,20 +202,27 @@ template std::array<double, 3> ghostInsideBox<3>(const Box&, const std::array<do
 std::vector<WallFace> wallFaces(const CaseParams& p) {
   std::vector<WallFace> faces;
   const int D = p.dimension;
+  const double dp = p.numerics.spacing;
   for (std::size_t k = 0; k < p.walls.size(); ++k) {
     const WallSpec& w = p.walls[k];
     const bool tank = w.shape == WallSpec::Shape::Tank;
+    // The box as the lattice fills it (siteCounts): min + n dp.
+    std::array<double, 3> hi = w.box.max;
+    if (dp > 0.0)
+      for (int a = 0; a < D; ++a)
+        hi[a] = w.box.min[a] + static_cast<double>(sites(w.box.min[a], w.box.max[a], dp)) * dp;
     for (int a = 0; a < D; ++a)
       for (int side = 0; side < 2; ++side) {
         if (tank && w.open_top && a == D - 1 && side == 1) continue;  // no lid
         WallFace f;
         f.wall = k;
         f.axis = a;
-        f.plane = side == 0 ? w.box.min[a] : w.box.max[a];
+        f.plane = side == 0 ? w.box.min[a] : hi[a];
+        f.nominal = side == 0 ? w.box.min[a] : w.box.max[a];
         // A tank holds the fluid inside its box, a block outside.
         f.normal = (side == 0) == tank ? 1.0 : -1.0;
         f.lo = w.box.min;
-        f.hi = w.box.max;
+        f.hi = hi;
         faces.push_back(f);
       }
   }
@@ -229,7 +236,8 @@ std::optional<WallFace> wallFaceAt(const CaseParams& p, const std::array<double,
   double bestDist = 0.0;
   for (const WallFace& f : wallFaces(p)) {
     const double s = f.distance(x);
-    if (s < -tol || s > reach || !f.spans(x, p.dimension, tol)) continue;
+    const bool onNominal = std::abs(x[f.axis] - f.nominal) <= tol;
+    if ((s < -tol && !onNominal) || s > reach || !f.spans(x, p.dimension, tol)) continue;
     if (!best || s < bestDist) best = f, bestDist = s;
   }
   return best;

@@ -94,14 +94,20 @@ TEST(Hydrostatic, SettlesToHydrostaticPressureWithMdbc) {
 /// tank, with either boundary model: each reads rho0 g (H - y) at its point
 /// of the face, averaged over the last 0.5 s (the column's remaining
 /// acoustic oscillation is ~1 % at the bottom).
-void wallProbes(sph::BoundaryType boundary) {
+/// `width`: the tank's (and the water's) width in the case file, 0.4 m as
+/// shipped; at 40.5 dp the lattice rounds it to 41 dp (sites at
+/// min + (i + 1/2) dp), and the probe on the far wall, given at the case's
+/// face, reads the face the particles make 0.5 dp further out.
+void wallProbes(sph::BoundaryType boundary, double width = 0.4) {
   sph::CaseParams p = sphtest::shippedCase("hydrostatic2d");
   p.numerics.boundary = boundary;
   p.numerics.spacing = 0.01;
   p.probes.clear();
+  p.walls.at(0).box.max[0] = width;
+  p.fluid_blocks.at(0).box.max[0] = width;
   const double H = 0.2, g = 9.81, rho0 = p.fluid.rho0;
   const std::vector<std::array<double, 3>> at{
-      {0.2, 0.0, 0.0}, {0.0, 0.05, 0.0}, {0.4, 0.1, 0.0}, {0.0, 0.15, 0.0}, {0.1, 0.005, 0.0}};
+      {0.2, 0.0, 0.0}, {0.0, 0.05, 0.0}, {width, 0.1, 0.0}, {0.0, 0.15, 0.0}, {0.1, 0.005, 0.0}};
   for (std::size_t k = 0; k < at.size(); ++k) {
     sph::ProbeSpec pr;
     pr.name = "w";
@@ -134,6 +140,13 @@ TEST(Hydrostatic, WallPressureProbesReadTheHydrostaticPressure) {
 }
 TEST(Hydrostatic, WallPressureProbesReadTheHydrostaticPressureWithMdbc) {
   wallProbes(sph::BoundaryType::Modified);
+}
+// A tank 40.5 dp wide: its far face, where the particles put it, is
+// 0.5 dp beyond the case's `max`; the probe given on the case's face reads
+// it (it read nan, no first layer found, before the faces followed the
+// lattice).
+TEST(Hydrostatic, WallPressureProbesReadAFaceTheLatticeRounded) {
+  wallProbes(sph::BoundaryType::Dynamic, 0.405);
 }
 
 }  // namespace

@@ -117,6 +117,29 @@ TEST(WallFaces, FoundOnTheWettedSideOnly) {
   EXPECT_TRUE(at(0.2, 0.5));
 }
 
+// A box that is no whole number of dp: the lattice rounds it to the
+// nearest (1.61 m at dp = 0.02 is 80.5 dp: 81 sites, the far face at
+// 1.62 m), and the faces are where the particles are. A probe on the
+// case's face (1.61) reads the face the particles make.
+TEST(WallFaces, FollowTheLatticeWhereABoxIsNoWholeNumberOfSpacings) {
+  sph::CaseParams p;
+  p.dimension = 2;
+  p.numerics.spacing = 0.02;
+  sph::WallSpec tank;
+  tank.box.max = {1.61, 0.5, 0.0};
+  p.walls = {tank};
+  auto far = sph::wallFaceAt(p, {1.61, 0.2, 0.0}, 0.02);
+  ASSERT_TRUE(far);
+  EXPECT_NEAR(far->plane, 1.62, 1e-12);
+  EXPECT_EQ(far->nominal, 1.61);
+  EXPECT_NEAR(far->distance({1.61, 0.2, 0.0}), 0.01, 1e-12);  // in the water
+  EXPECT_FALSE(sph::wallFaceAt(p, {1.625, 0.2, 0.0}, 0.02));  // behind both
+  p.walls[0].box.max[0] = 1.605;  // 80.25 dp: 80 sites, the face at 1.60
+  far = sph::wallFaceAt(p, {1.605, 0.2, 0.0}, 0.02);
+  ASSERT_TRUE(far);  // on the nominal face, 0.25 dp inside the particles' one
+  EXPECT_NEAR(far->plane, 1.60, 1e-12);
+}
+
 }  // namespace
 
 namespace {

@@ -1,10 +1,14 @@
 // The wall_pressure probe against Buchner's sensor (data/validation/
 // buchner2d): the shipped buchner2d through the driver at dp = 1 cm = H/30
-// (the shipped case is H/60), its probes.csv read back: p_wall, on the far
-// wall's face where the sensor is. Metrics as scripts/wall_pressure.py:
-// the sustained pressure after the impact (mean p/(rho g H) over
-// 4 <= T < 5.5, T = t sqrt(g/H)), the arrival (first T >= 2 at which it
-// reaches 0.1), and that the impact is a peak above the sustained level.
+// (the shipped case is H/60), its sensors.csv read back: p_wall, on the far
+// wall's face where the sensor is, as its interval means (the time average
+// of every step's reading over each 2 ms output interval). Metrics as
+// scripts/wall_pressure.py: the sustained pressure after the impact (mean
+// p/(rho g H) over 4 <= T < 5.5, T = t sqrt(g/H)), the arrival (first T >= 2
+// at which it reaches 0.1), the impact peak (the largest 2 ms mean over
+// 2 <= T < 3.5, against the record's largest value there) and its impulse
+// (the integral over the same window, reported), and that the impact is a
+// peak above the sustained level.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,7 +22,7 @@ namespace {
 constexpr double kH = 0.3, kG = 9.81;
 
 struct Metrics {
-  double arrival = NAN, peak = -INFINITY, sustained = NAN;
+  double arrival = NAN, peak = -INFINITY, sustained = NAN, impulse = 0.0;
 };
 
 Metrics metricsOf(const std::vector<double>& T, const std::vector<double>& p) {
@@ -30,17 +34,20 @@ Metrics metricsOf(const std::vector<double>& T, const std::vector<double>& p) {
     if (T[i] >= 2.0 && std::isnan(m.arrival) && p[i] >= 0.1) m.arrival = T[i];
     if (T[i] >= 2.0 && T[i] < 3.5) m.peak = std::max(m.peak, p[i]);
     if (T[i] >= 4.0 && T[i] < 5.5) sum += p[i], ++n;
+    // The impulse: trapezoids between consecutive points in the window.
+    if (i > 0 && T[i - 1] >= 2.0 && T[i] < 3.5 && !std::isnan(p[i - 1]))
+      m.impulse += 0.5 * (p[i] + p[i - 1]) * (T[i] - T[i - 1]);
   }
   m.sustained = n > 0 ? sum / n : NAN;
   return m;
 }
 
-/// The run's p_wall probe (probes.csv) in Buchner's units: p/(rho g H)
-/// against T = t sqrt(g/H).
+/// The run's p_wall sensor (sensors.csv, its interval means) in Buchner's
+/// units: p/(rho g H) against T = t sqrt(g/H).
 Metrics wallProbe(const sphtest::ShippedRun& r) {
-  const sphtest::Table probes = sphtest::readCsv((r.dir / "probes.csv").string());
-  const std::vector<double> t = sphtest::column(probes, "t");
-  const std::vector<double> pw = sphtest::column(probes, "p_wall");
+  const sphtest::Table sensors = sphtest::readCsv((r.dir / "sensors.csv").string());
+  const std::vector<double> t = sphtest::column(sensors, "t");
+  const std::vector<double> pw = sphtest::column(sensors, "p_wall_mean");
   std::vector<double> T, P;
   for (std::size_t i = 0; i < t.size(); ++i) {
     T.push_back(t[i] * std::sqrt(kG / kH));
@@ -74,6 +81,14 @@ TEST(Buchner2D, WallPressureProbeReadsTheSensor) {
   // the dam-break front measurements the water brings here.
   sphtest::check(r, sphtest::absolute("arrival T (p/(rho g H) first >= 0.1)", sim.arrival,
                                       exp.arrival, 0.3, ""));
+  // 20 %: issue 27's bound on the first peak. The record is one
+  // repetition, digitized at points about 0.08 in T (14 ms) apart, so its
+  // largest value is itself a coarse reading of the peak.
+  sphtest::check(r, sphtest::relative("impact peak of the 2 ms means over 2 <= T < 3.5", sim.peak,
+                                      exp.peak, 0.20, "Buchner's"));
+  std::printf("buchner2d: impact impulse (integral of p/(rho g H) dT over 2 <= T < 3.5) %.3f, "
+              "Buchner's %.3f (%+.1f %%)\n",
+              sim.impulse, exp.impulse, 100.0 * (sim.impulse / exp.impulse - 1.0));
 }
 
 // Regression guards (the code's own figures, not the experiment's bounds):

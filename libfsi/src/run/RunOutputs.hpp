@@ -100,6 +100,7 @@ class RunOutputs {
   std::size_t removedFrames() const { return frames_->removedFrames(); }
   std::filesystem::path collectionPath() const { return frames_->collectionPath(); }
   bool hasProbes() const { return probes_ != nullptr; }
+  bool hasSensors() const { return sensors_ != nullptr; }
 
  private:
   void openBodies(const std::filesystem::path& dir);

@@ -286,7 +286,8 @@ void DriverD<D>::reportSummary(double wall) const {
                     sph::kPenetrationGap));
   if (out_)
     say(fmt::format("output    {} ({} frames){}", out_->collectionPath().string(), out_->frames(),
-                    out_->hasProbes() ? ", probes.csv" : ""));
+                    std::string(out_->hasProbes() ? ", probes.csv" : "") +
+                        (out_->hasSensors() ? ", sensors.csv" : "")));
 }
 
 template <int D>

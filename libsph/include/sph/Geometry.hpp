@@ -28,12 +28,16 @@ std::array<double, D> ghostInsideBox(const Box& b, const std::array<double, D>& 
 
 /// A wetted face of a [[wall]]: the plane x[axis] = plane, the fluid on
 /// the side `normal` (+1 or -1) points to, the face spanning [lo, hi] in
-/// the other axes.
+/// the other axes. The plane is where the particles put it: a wall's
+/// sites are min + (i + 1/2) dp, and a box whose side is no whole number
+/// of dp is rounded to the nearest (its max face moves by up to dp/2 from
+/// the case's `max`, which is `nominal`).
 struct WallFace {
   std::size_t wall = 0;  ///< index into CaseParams::walls
   int axis = 0;
   double normal = 1.0;
   double plane = 0.0;
+  double nominal = 0.0;  ///< the plane as the case file gives it
   std::array<double, 3> lo{}, hi{};
   /// Signed distance of x from the face, positive on the fluid side.
   double distance(const std::array<double, 3>& x) const { return normal * (x[axis] - plane); }
@@ -51,7 +55,8 @@ std::vector<WallFace> wallFaces(const CaseParams& p);
 
 /// The face a wall-pressure probe at x reads: the nearest face that x lies
 /// on or in front of, within `reach` on the fluid side (and 1e-9 m behind
-/// it), and within its tangential extent; none if there is no such face.
+/// it, or on its nominal plane), and within its tangential extent; none if
+/// there is no such face.
 std::optional<WallFace> wallFaceAt(const CaseParams& p, const std::array<double, 3>& x,
                                    double reach);
 
