@@ -86,9 +86,10 @@ TEST(Buchner2D, WallPressureProbeReadsTheSensor) {
   // largest value is itself a coarse reading of the peak.
   sphtest::check(r, sphtest::relative("impact peak of the 2 ms means over 2 <= T < 3.5", sim.peak,
                                       exp.peak, 0.20, "Buchner's"));
-  std::printf("buchner2d: impact impulse (integral of p/(rho g H) dT over 2 <= T < 3.5) %.3f, "
-              "Buchner's %.3f (%+.1f %%)\n",
-              sim.impulse, exp.impulse, 100.0 * (sim.impulse / exp.impulse - 1.0));
+  std::printf(
+      "buchner2d: impact impulse (integral of p/(rho g H) dT over 2 <= T < 3.5) %.3f, "
+      "Buchner's %.3f (%+.1f %%)\n",
+      sim.impulse, exp.impulse, 100.0 * (sim.impulse / exp.impulse - 1.0));
 }
 
 // Regression guards (the code's own figures, not the experiment's bounds):
