@@ -623,3 +623,61 @@ TEST(WallLoads, AWallAndABodyOfOneNameAreAnError) {
 }
 
 }  // namespace
+
+namespace {
+
+// The same in 3D: a tank 0.1 m square holding 0.1 m of water released at
+// its hydrostatic density carries the water's weight, averaged over
+// 0.2-0.4 s (3 %, as in 2D; the start-up is smaller here, the column
+// starting in equilibrium), and no net sideways force or moment.
+TEST(WallLoads, ASettledTankCarriesTheWatersWeightIn3D) {
+  const std::string text = R"([case]
+name = "tank3d"
+dimension = 3
+[fluid]
+max_velocity = 1.5
+[numerics]
+spacing = 0.01
+end_time = 0.4
+[[fluid_block]]
+min = [0.0, 0.0, 0.0]
+max = [0.1, 0.1, 0.1]
+[[wall]]
+name = "tank"
+shape = "tank"
+min = [0.0, 0.0, 0.0]
+max = [0.1, 0.1, 0.15]
+[output]
+probe_interval = 0.01
+)";
+  const fsi::Case c = fsi::parseFullCase(text, "tank3d.toml");
+  const fs::path out = scratch("wall_loads_3d");
+  fsi::RunOptions o;
+  o.output = out;
+  fsi::Driver run(c, o);
+  run.run();
+  const Table L = readCsv(out / "loads" / "tank.csv");
+  const double m = run.coupler<3>().fluid().diagnostics().fluid_mass, g = 9.81;
+  double f[3] = {0, 0, 0}, mx = 0.0, my = 0.0;
+  int n = 0;
+  for (const auto& row : L.rows)
+    if (row[0] >= 0.2) {
+      f[0] += row[L.col("Fx")], f[1] += row[L.col("Fy")], f[2] += row[L.col("Fz")];
+      mx += row[L.col("Mx")], my += row[L.col("My")], ++n;
+    }
+  ASSERT_GT(n, 10);
+  for (double& v : f) v /= n;
+  mx /= n, my /= n;
+  std::printf("tank3d: F = (%.3f, %.3f, %.3f) N, weight m g = %.3f N, M = (%.4f, %.4f) N m\n", f[0],
+              f[1], f[2], m * g, mx, my);
+  EXPECT_NEAR(f[2], -m * g, 0.03 * m * g);
+  EXPECT_NEAR(f[0], 0.0, 0.01 * m * g);
+  EXPECT_NEAR(f[1], 0.0, 0.01 * m * g);
+  // About the box's centre (0.05, 0.05, 0.075) the weight through the
+  // centre line has no moment: 1 % of m g times the half width.
+  EXPECT_NEAR(mx, 0.0, 0.01 * m * g * 0.05);
+  EXPECT_NEAR(my, 0.0, 0.01 * m * g * 0.05);
+  fs::remove_all(out);
+}
+
+}  // namespace
