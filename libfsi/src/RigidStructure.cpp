@@ -8,12 +8,8 @@ void accumulateLoads(const std::vector<Vec3>& points, const std::vector<Vec3>& f
   force = {0, 0, 0};
   moment = {0, 0, 0};
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vec3& f = forces[i];
     const Vec3 r{points[i][0] - ref[0], points[i][1] - ref[1], points[i][2] - ref[2]};
-    for (int d = 0; d < 3; ++d) force[d] += f[d];
-    moment[0] += r[1] * f[2] - r[2] * f[1];
-    moment[1] += r[2] * f[0] - r[0] * f[2];
-    moment[2] += r[0] * f[1] - r[1] * f[0];
+    addLoad(r, forces[i], force, moment);
   }
 }
 

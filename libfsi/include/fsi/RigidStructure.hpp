@@ -11,6 +11,15 @@
 
 namespace fsi {
 
+/// Adds the force f acting at arm r from a reference point to force and
+/// moment (about that point).
+inline void addLoad(const Vec3& r, const Vec3& f, Vec3& force, Vec3& moment) {
+  for (int d = 0; d < 3; ++d) force[d] += f[d];
+  moment[0] += r[1] * f[2] - r[2] * f[1];
+  moment[1] += r[2] * f[0] - r[0] * f[2];
+  moment[2] += r[0] * f[1] - r[1] * f[0];
+}
+
 /// Sums per-point forces into force and moment about `ref`, in the order given.
 void accumulateLoads(const std::vector<Vec3>& points, const std::vector<Vec3>& forces,
                      const Vec3& ref, Vec3& force, Vec3& moment);

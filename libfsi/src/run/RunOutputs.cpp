@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <fsi/RigidStructure.hpp>
 #include <fsi/SolidFrames.hpp>
 #include <iterator>
 #include <sph/Probes.hpp>
@@ -215,12 +216,6 @@ BodyLoads RunOutputs<D>::loadsOf(std::size_t k) const {
   const auto& fp = sim.structurePressureForce();
   const auto& fv = sim.structureViscousForce();
   BodyLoads L;
-  auto add = [](const Vec3& r, const Vec3& f, Vec3& force, Vec3& moment) {
-    for (int d = 0; d < 3; ++d) force[d] += f[d];
-    moment[0] += r[1] * f[2] - r[2] * f[1];
-    moment[1] += r[2] * f[0] - r[0] * f[2];
-    moment[2] += r[0] * f[1] - r[1] * f[0];
-  };
   if (!fp[0].empty())
     for (std::size_t i = 0; i < P.size(); ++i) {
       if (P.group[i] != group || P.kind[i] != static_cast<std::int32_t>(sph::Kind::Wall)) continue;
@@ -230,8 +225,8 @@ BodyLoads RunOutputs<D>::loadsOf(std::size_t k) const {
         a[d] = fp[d][i];
         b[d] = fv[d][i];
       }
-      add(r, a, L.force_pressure, L.moment_pressure);
-      add(r, b, L.force_viscous, L.moment_viscous);
+      addLoad(r, a, L.force_pressure, L.moment_pressure);
+      addLoad(r, b, L.force_viscous, L.moment_viscous);
     }
   for (int d = 0; d < 3; ++d) {
     L.force[d] = L.force_pressure[d] + L.force_viscous[d];
