@@ -32,7 +32,7 @@ gtest_discover_tests(sph_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 add_executable(fsi_unit_tests unit/test_rigid_body.cpp unit/test_coupler.cpp unit/test_structure.cpp
   unit/test_loads_h5.cpp unit/test_checkpoint.cpp unit/test_solid.cpp unit/test_solid_mapping.cpp unit/test_external.cpp
   unit/test_structural_mesh.cpp unit/test_driver.cpp)
-target_link_libraries(fsi_unit_tests PRIVATE sphfsi_options fsi::fsi PkgConfig::HDF5
+target_link_libraries(fsi_unit_tests PRIVATE sphfsi_options fsi::fsi PkgConfig::HDF5 OpenMP::OpenMP_CXX
   GTest::gtest_main)
 target_compile_definitions(fsi_unit_tests PRIVATE SPHFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fsi_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -2,6 +2,7 @@
 // open boundaries (outflow faces) against lost fluid, structures that
 // would leave the domain, and the failures it turns into exit codes.
 #include <gtest/gtest.h>
+#include <omp.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -396,11 +397,23 @@ Table readCsv(const fs::path& path) {
   return t;
 }
 
+/// The runs of the sensor and wall-load tests take one thread: the unit
+/// tests run two at a time (ctest -j2), and two OpenMP runs on two cores
+/// slow each other many times over.
+struct OneThread {
+  int saved = omp_get_max_threads();
+  OneThread() { omp_set_num_threads(1); }
+  ~OneThread() { omp_set_num_threads(saved); }
+  OneThread(const OneThread&) = delete;
+  OneThread& operator=(const OneThread&) = delete;
+};
+
 Table runSensors(double probeInterval, double cutoff, const std::string& tag) {
   const fsi::Case c = fsi::parseFullCase(sensorCase(probeInterval, cutoff), "sensors.toml");
   const fs::path out = scratch("sensors_" + tag);
   fsi::RunOptions o;
   o.output = out;
+  const OneThread one;
   fsi::Driver run(c, o);
   run.run();
   Table t = readCsv(out / "sensors.csv");
@@ -545,6 +558,7 @@ TEST(WallLoads, ASettledTankCarriesTheWatersWeight) {
   const fs::path out = scratch("wall_loads");
   fsi::RunOptions o;
   o.output = out;
+  const OneThread one;
   fsi::Driver run(c, o);
   run.run();
   const Table L = readCsv(out / "loads" / "tank.csv");
@@ -581,6 +595,7 @@ TEST(WallLoads, NamingAWallChangesNothingElse) {
   const std::string named =
       withReplaced(plain, "shape = \"tank\"", "shape = \"tank\"\nname = \"w\"");
   std::vector<fs::path> dirs;
+  const OneThread one;
   for (const std::string* text : {&plain, &named}) {
     const fsi::Case c = fsi::parseFullCase(*text, "sensors.toml");
     dirs.push_back(scratch(dirs.empty() ? "plain" : "named"));
@@ -654,6 +669,7 @@ probe_interval = 0.01
   const fs::path out = scratch("wall_loads_3d");
   fsi::RunOptions o;
   o.output = out;
+  const OneThread one;
   fsi::Driver run(c, o);
   run.run();
   const Table L = readCsv(out / "loads" / "tank.csv");
