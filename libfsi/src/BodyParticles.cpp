@@ -221,7 +221,8 @@ sph::Particles<D> particlesWithBodies(const sph::CaseParams& fluid,
         x[d] = points[j][d];
         g[d] = ghosts[j][d];
       }
-      P.push(x, eos.rho0, mass, sph::Kind::Structure, static_cast<std::int32_t>(k), g);
+      P.push(x, sph::boundaryRestDensity<D>(fluid, eos, x), mass, sph::Kind::Structure,
+             static_cast<std::int32_t>(k), g);
     }
   }
   return P;

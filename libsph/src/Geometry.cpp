@@ -89,6 +89,25 @@ std::array<double, D> ghostInsideBox(const Box& b, const std::array<double, D>& 
 }
 
 template <int D>
+double boundaryRestDensity(const CaseParams& p, const Murnaghan& eos,
+                           const std::array<double, D>& pos) {
+  const double dp = p.numerics.spacing;
+  const double g = std::abs(p.gravityVector()[D - 1]);
+  // Hydrostatic below the highest fluid top whose block lies over the
+  // particle (within the kernel support), never below rho0.
+  const double reach = 2.0 * p.numerics.h_factor * dp;
+  double top = -std::numeric_limits<double>::infinity();
+  for (const auto& fb : p.fluid_blocks) {
+    bool over = true;
+    for (int d = 0; d < D - 1; ++d)
+      over = over && pos[d] >= fb.box.min[d] - reach && pos[d] <= fb.box.max[d] + reach;
+    if (over) top = std::max(top, fb.box.max[D - 1]);
+  }
+  if (!(top > pos[D - 1])) return eos.rho0;
+  return std::max(eos.rho0, eos.density(eos.rho0 * g * (top - pos[D - 1])));
+}
+
+template <int D>
 Particles<D> buildParticles(const CaseParams& p, const Murnaghan& eos) {
   const double dp = p.numerics.spacing;
   const double vol = D == 2 ? dp * dp : dp * dp * dp;
@@ -124,19 +143,8 @@ Particles<D> buildParticles(const CaseParams& p, const Murnaghan& eos) {
   if (nfluid == 0)
     throw Error("fluid_block: the blocks hold no fluid particle (all inside walls?)");
 
-  // Wall density: hydrostatic below the highest fluid top whose block lies
-  // over the particle (within the kernel support), never below rho0.
-  const double reach = 2.0 * p.numerics.h_factor * dp;
   auto wallDensity = [&](const std::array<double, D>& pos) {
-    double top = -std::numeric_limits<double>::infinity();
-    for (const auto& fb : p.fluid_blocks) {
-      bool over = true;
-      for (int d = 0; d < D - 1; ++d)
-        over = over && pos[d] >= fb.box.min[d] - reach && pos[d] <= fb.box.max[d] + reach;
-      if (over) top = std::max(top, fb.box.max[D - 1]);
-    }
-    if (!(top > pos[D - 1])) return eos.rho0;
-    return std::max(eos.rho0, eos.density(eos.rho0 * g * (top - pos[D - 1])));
+    return boundaryRestDensity<D>(p, eos, pos);
   };
 
   for (std::size_t k = 0; k < p.walls.size(); ++k) {
@@ -193,6 +201,10 @@ Box defaultDomain(const Particles<D>& P, double h) {
 }
 
 template Particles<2> buildParticles<2>(const CaseParams&, const Murnaghan&);
+template double boundaryRestDensity<2>(const CaseParams&, const Murnaghan&,
+                                       const std::array<double, 2>&);
+template double boundaryRestDensity<3>(const CaseParams&, const Murnaghan&,
+                                       const std::array<double, 3>&);
 template Particles<3> buildParticles<3>(const CaseParams&, const Murnaghan&);
 template Box defaultDomain<2>(const Particles<2>&, double);
 template Box defaultDomain<3>(const Particles<3>&, double);

@@ -10,6 +10,7 @@
 #include <fsi/Coupler.hpp>
 #include <fsi/Error.hpp>
 #include <fsi/RigidStructure.hpp>
+#include <sph/Eos.hpp>
 #include <sph/Error.hpp>
 
 #include "TestUtil.hpp"
@@ -80,6 +81,61 @@ TEST(BodyPoints, OuterLayerSitsHalfASpacingInsideAndTheSetIsSymmetric) {
   }
   // The box keeps its three full layers: (20 x 12) - (14 x 6) sites.
   EXPECT_EQ(fsi::bodyPoints<2>(bodies[2], dp).position.size(), 20u * 12u - 14u * 6u);
+}
+
+TEST(BodyParticles, ASubmergedBodyStartsAtTheWallsHydrostaticDensity) {
+  // A box body under 0.5 m of water in a tank, and one above it: every
+  // structure particle starts at the density the walls' particles get at
+  // its height (hydrostatic under the water's top, rho0 above it), so the
+  // pressure inside the body matches the water's around it at t = 0. With
+  // rho0 the submerged body's particles started at p = 0 against 2.4 kPa of
+  // water, which collapsed onto them in the first steps.
+  const double dp = 0.01;
+  sph::CaseParams p = sphtest::params(2, dp);
+  p.gravity = {0.0, -9.81, 0.0};
+  sph::FluidBlock water;
+  water.box.min = {0.0, 0.0, 0.0};
+  water.box.max = {1.0, 0.5, 0.0};
+  p.fluid_blocks.push_back(water);
+  sph::WallSpec tank;
+  tank.shape = sph::WallSpec::Shape::Tank;
+  tank.box.min = {0.0, 0.0, 0.0};
+  tank.box.max = {1.0, 0.8, 0.0};
+  p.walls.push_back(tank);
+  std::vector<fsi::BodySpec> bodies(2);
+  bodies[0].name = "under";
+  bodies[0].density = bodies[1].density = 500.0;
+  bodies[0].box.min = {0.4, 0.2, 0.0};
+  bodies[0].box.max = {0.6, 0.3, 0.0};
+  bodies[1].name = "above";
+  bodies[1].box.min = {0.4, 0.6, 0.0};
+  bodies[1].box.max = {0.6, 0.7, 0.0};
+  std::vector<std::unique_ptr<fsi::Structure>> structures;
+  for (const auto& b : bodies) structures.push_back(fsi::makeRigidStructure<2>(b, p));
+  const sph::Murnaghan eos = sph::makeEos(p.fluid);
+  const sph::Particles<2> P = fsi::particlesWithBodies<2>(p, bodies, structures);
+  std::size_t under = 0, above = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != static_cast<std::int32_t>(sph::Kind::Structure)) continue;
+    const double y = P.x[1][i];
+    const double expected = y < 0.5 ? eos.density(eos.rho0 * 9.81 * (0.5 - y)) : eos.rho0;
+    // The same formula in the same order: equal to round-off.
+    EXPECT_NEAR(P.rho[i], expected, 1e-12 * eos.rho0) << "structure particle at y = " << y;
+    ++(y < 0.5 ? under : above);
+  }
+  EXPECT_GT(under, 0u);
+  EXPECT_GT(above, 0u);
+  // And the walls at one height have that density too: the tank's left
+  // wall particles beside the submerged body.
+  std::size_t walls = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != static_cast<std::int32_t>(sph::Kind::Wall) || P.x[0][i] > 0.0 ||
+        P.x[1][i] < 0.2 || P.x[1][i] > 0.3)
+      continue;
+    EXPECT_NEAR(P.rho[i], eos.density(eos.rho0 * 9.81 * (0.5 - P.x[1][i])), 1e-12 * eos.rho0);
+    ++walls;
+  }
+  EXPECT_GT(walls, 0u);
 }
 
 TEST(RigidStructure, SaveAndRestoreRepeatAStepBitForBit) {

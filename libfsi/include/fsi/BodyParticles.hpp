@@ -66,8 +66,10 @@ std::unique_ptr<Structure> makeRigidStructure(const BodySpec& body, const sph::C
 
 /// The case's particles less the fluid inside any body, then each
 /// structure's interface points as particles of kind Structure (group k for
-/// structures[k], density rho0, the fluid's particle mass). Ids are 0..N-1
-/// in that order, so the structure particles come last, in point order.
+/// structures[k], the fluid's particle mass, and the walls' initial density
+/// sph::boundaryRestDensity: hydrostatic under the water, so a submerged
+/// body starts in balance with the water around it). Ids are 0..N-1 in
+/// that order, so the structure particles come last, in point order.
 template <int D>
 sph::Particles<D> particlesWithBodies(const sph::CaseParams& fluid,
                                       const std::vector<BodySpec>& bodies,

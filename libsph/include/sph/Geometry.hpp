@@ -21,6 +21,14 @@ namespace sph {
 template <int D>
 Particles<D> buildParticles(const CaseParams& p, const Murnaghan& eos);
 
+/// The initial density of a boundary particle (a wall's, a gate's, a
+/// structure's) at pos: hydrostatic below the highest fluid block's top
+/// over it (within the kernel support 2h), never below rho0, so water at
+/// rest beside it is in balance from the first step.
+template <int D>
+double boundaryRestDensity(const CaseParams& p, const Murnaghan& eos,
+                           const std::array<double, D>& pos);
+
 /// The mDBC ghost offset of a point inside a solid box: twice the vector to
 /// its nearest face (used for wall blocks, gates and box bodies).
 template <int D>
