@@ -358,6 +358,38 @@ void checkGeometry(const Case& c, std::vector<CaseIssue>& out) {
                                  "would fall out of the domain",
                                  boxText(b, D), boxText(p.walls[tanks[0]].box, D))});
   }
+  // A box whose extent is not a whole number of spacings: its particles
+  // fill the nearest whole number (at min + (i + 1/2) dp, sph::buildParticles
+  // and fsi::bodyPoints), so its max face moves. Said, not refused: a
+  // coarser --spacing than the case's own rounds most geometries.
+  auto onLattice = [&](const sph::Box& b, const std::string& key, const std::string& who) {
+    static constexpr char kAxes[] = "xyz";
+    for (int d = 0; d < D; ++d) {
+      const double extent = b.max[d] - b.min[d];
+      const long n = std::max(1L, std::lround(extent / dp));  // sph's sites()
+      const double built = b.min[d] + static_cast<double>(n) * dp;
+      if (std::abs(built - b.max[d]) <= 0.05 * dp) continue;
+      out.push_back({key,
+                     fmt::format("{} ({}): its {} extent {:g} m is {:.4g} spacings of dp = {:g} m; "
+                                 "its particles fill {}, so its face at {} = {:g} m is built at "
+                                 "{:.6g} m ({:+.2g} dp). Make the extent a whole number of dp to "
+                                 "keep the geometry",
+                                 who, boxText(b, D), kAxes[d], extent, extent / dp, dp, n, kAxes[d],
+                                 b.max[d], built, (built - b.max[d]) / dp),
+                     true});
+    }
+  };
+  for (std::size_t k = 0; k < p.fluid_blocks.size(); ++k)
+    onLattice(p.fluid_blocks[k].box, entry("fluid_block", k, "max"), "the block");
+  for (std::size_t k = 0; k < p.walls.size(); ++k)
+    onLattice(p.walls[k].box, entry("wall", k, "max"),
+              p.walls[k].shape == sph::WallSpec::Shape::Tank ? "the tank's inside" : "the block");
+  for (std::size_t k = 0; k < p.gates.size(); ++k)
+    if (p.gates[k].motion != sph::GateSpec::Motion::Remove)
+      onLattice(p.gates[k].box, entry("gate", k, "max"), "the gate");
+  for (std::size_t k = 0; k < c.bodies.size(); ++k)
+    if (c.bodies[k].shape == BodySpec::Shape::Box)
+      onLattice(c.bodies[k].box, entry("body", k, "max"), "the body '" + c.bodies[k].name + "'");
   // A structure sunk into a wall: its particles would overlap the wall's.
   auto intoWalls = [&](const sph::Box& e, const std::string& key, const std::string& who) {
     for (std::size_t j = 0; j < p.walls.size(); ++j) {

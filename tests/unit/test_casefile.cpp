@@ -486,4 +486,32 @@ TEST(CaseFile, GeometryThatCannotBeMeant) {
   EXPECT_CONTAINS(errorOf(block), "key 'probe[0].position': the probe 'v' lies inside wall[1]");
 }
 
+// A box that is not a whole number of spacings is built rounded (its
+// particles fill the nearest whole number from its min): a warning at its
+// max key's line says where its face ends up; whole numbers say nothing.
+TEST(CaseFile, ABoxOffTheLatticeIsAWarningNamingWhereItsFaceIsBuilt) {
+  const std::string ok = appended(kMinimal2D, kTank);
+  EXPECT_TRUE(fsi::parseFullCase(ok, kFile).warnings.empty());
+  // dp = 0.02: a tank 1.01 m long is 50.5 spacings, built 51 (1.02 m); a
+  // block 0.49 m tall is 24.5, built 25 (0.5 m). 0.2 dp off is said too.
+  const std::string off = replaced(replaced(ok, "max = [1.0, 0.6]", "max = [1.01, 0.604]"),
+                                   "max = [1.0, 0.5]", "max = [1.0, 0.49]");
+  const fsi::Case c = fsi::parseFullCase(off, kFile);
+  ASSERT_EQ(c.warnings.size(), 3u);
+  EXPECT_CONTAINS(c.warnings[0], at(off, "max = [1.0, 0.49]") +
+                                     "1: warning: key 'fluid_block[0].max': the block ([0, 0] to "
+                                     "[1, 0.49]): its y extent 0.49 m is 24.5 spacings of dp = "
+                                     "0.02 m; its particles fill 25, so its face at y = 0.49 m is "
+                                     "built at 0.5 m (+0.5 dp)");
+  EXPECT_CONTAINS(c.warnings[1], at(off, "max = [1.01, 0.604]") +
+                                     "1: warning: key 'wall[0].max': the tank's inside");
+  EXPECT_CONTAINS(c.warnings[1], "its x extent 1.01 m is 50.5 spacings");
+  EXPECT_CONTAINS(c.warnings[1], "built at 1.02 m (+0.5 dp)");
+  EXPECT_CONTAINS(c.warnings[2], "its y extent 0.604 m is 30.2 spacings");
+  EXPECT_CONTAINS(c.warnings[2], "built at 0.6 m (-0.2 dp)");
+  // Round-off is not a warning: 0.3 / 0.02 is 14.999999999999998.
+  EXPECT_TRUE(fsi::parseFullCase(replaced(ok, "max = [1.0, 0.5]", "max = [0.3, 0.5]"), kFile)
+                  .warnings.empty());
+}
+
 }  // namespace
