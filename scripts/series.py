@@ -103,10 +103,14 @@ def frame_files(run):
     return sorted(glob.glob(os.path.join(run, "frames", "*.vtp")))
 
 
-def read_points(path):
-    """The particle positions (a flat list x0, y0, z0, x1, ...) of a frame
-    that sphfsi wrote: VTK XML PolyData, appended data, base64, zlib
-    compressed (UInt32 or UInt64 block headers)."""
+_TYPES = {"Float64": "d", "Float32": "f", "Int64": "q", "Int32": "i", "UInt8": "B"}
+
+
+def read_array(path, name):
+    """The values (a flat tuple) of the array called name (a point array,
+    the Points or the TimeValue field) of a frame that sphfsi wrote: VTK
+    XML PolyData, appended data, base64, zlib compressed (UInt32 or UInt64
+    block headers)."""
     raw = open(path, "rb").read()
     try:
         i = raw.index(b"<AppendedData")
@@ -118,10 +122,13 @@ def read_points(path):
             or "vtkZLibDataCompressor" not in head:
         raise SystemExit(f"{path}: unsupported VTP encoding (expected base64, zlib)")
     wide = 'header_type="UInt64"' in head
-    m = re.search(r'<DataArray type="Float(32|64)" Name="Points" NumberOfComponents="3" '
-                  r'format="appended".*?offset="(\d+)"', head)
+    m = re.search(r'<DataArray type="(\w+)" Name="%s"[^>]*?format="appended"[^>]*?offset="(\d+)"'
+                  % re.escape(name), head)
     if not m:
-        raise SystemExit(f"{path}: no Points array")
+        raise SystemExit(f"{path}: no {name} array")
+    if m.group(1) not in _TYPES:
+        raise SystemExit(f"{path}: array {name} has unsupported type {m.group(1)}")
+    code = _TYPES[m.group(1)]
     fmt, word = ("<Q", 8) if wide else ("<I", 4)
     off = int(m.group(2))
     first = base64.b64decode(data[off:off + (3 * word + 2) // 3 * 4])
@@ -133,8 +140,13 @@ def read_points(path):
     for c in sizes:
         buf += zlib.decompress(comp[p:p + c])
         p += c
-    n = len(buf) // (8 if m.group(1) == "64" else 4)
-    return struct.unpack("<%d%s" % (n, "d" if m.group(1) == "64" else "f"), buf)
+    n = len(buf) // struct.calcsize(code)
+    return struct.unpack("<%d%s" % (n, code), buf)
+
+
+def read_points(path):
+    """The particle positions (a flat list x0, y0, z0, x1, ...) of a frame."""
+    return read_array(path, "Points")
 
 
 def run_dimension(run):
