@@ -5,6 +5,7 @@
 #include <fsi/RigidStructure.hpp>
 #include <numbers>
 #include <sph/Eos.hpp>
+#include <sph/Geometry.hpp>
 
 namespace fsi {
 
@@ -150,7 +151,7 @@ BodyPoints bodyPoints(const BodySpec& b, double dp) {
     }
   }
   std::array<long, D> n, i{};
-  for (int d = 0; d < D; ++d) n[d] = std::max(1L, std::lround((hi[d] - lo[d]) / dp));
+  for (int d = 0; d < D; ++d) n[d] = sph::latticeSites(lo[d], hi[d], dp);
   while (true) {
     std::array<double, D> x;
     for (int d = 0; d < D; ++d) x[d] = latticeCoordinate(lo[d], i[d], dp);

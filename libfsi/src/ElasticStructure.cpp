@@ -2,6 +2,7 @@
 #include <cmath>
 #include <fsi/ElasticStructure.hpp>
 #include <fsi/Error.hpp>
+#include <sph/Geometry.hpp>
 
 #include "Vec3Ops.hpp"
 
@@ -71,7 +72,7 @@ ElasticStructure::ElasticStructure(const SolidSpec& spec, double dp)
     }
   const std::vector<double> zero(solid_.dofs(), 0.0);
   std::array<long, 3> n{1, 1, 1};
-  for (int d = 0; d < D; ++d) n[d] = std::max(1L, std::lround((hi[d] - lo[d]) / dp));
+  for (int d = 0; d < D; ++d) n[d] = sph::latticeSites(lo[d], hi[d], dp);
   for (long k = 0; k < n[2]; ++k)
     for (long j = 0; j < n[1]; ++j)
       for (long i = 0; i < n[0]; ++i) {

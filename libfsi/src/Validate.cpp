@@ -366,7 +366,7 @@ void checkGeometry(const Case& c, std::vector<CaseIssue>& out) {
     static constexpr char kAxes[] = "xyz";
     for (int d = 0; d < D; ++d) {
       const double extent = b.max[d] - b.min[d];
-      const long n = std::max(1L, std::lround(extent / dp));  // sph's sites()
+      const long n = sph::latticeSites(b.min[d], b.max[d], dp);
       const double built = b.min[d] + static_cast<double>(n) * dp;
       if (std::abs(built - b.max[d]) <= 0.05 * dp) continue;
       out.push_back({key,

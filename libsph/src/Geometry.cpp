@@ -5,10 +5,14 @@
 #include <sph/Geometry.hpp>
 
 namespace sph {
+
+long latticeSites(double lo, double hi, double dp) {
+  return std::max(1L, std::lround((hi - lo) / dp));
+}
+
 namespace {
 
-/// Number of lattice sites of spacing dp in [lo, hi].
-long sites(double lo, double hi, double dp) { return std::max(1L, std::lround((hi - lo) / dp)); }
+long sites(double lo, double hi, double dp) { return latticeSites(lo, hi, dp); }
 
 template <int D>
 bool inside(const Box& b, const std::array<double, D>& p) {

@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <sph/Geometry.hpp>
 #include <utility>
 
 #include "../Vec3Ops.hpp"
@@ -261,7 +262,7 @@ void SurfaceMesh::latticePoints(double dp, int layers, std::vector<Vec3>& points
                                 std::vector<Vec3>& ghosts) const {
   const Vec3 &lo = lo_, &hi = hi_;
   std::array<long, 3> n{1, 1, 1};
-  for (int d = 0; d < dim_; ++d) n[d] = std::max(1L, std::lround((hi[d] - lo[d]) / dp));
+  for (int d = 0; d < dim_; ++d) n[d] = sph::latticeSites(lo[d], hi[d], dp);
   for (long k = 0; k < n[2]; ++k)
     for (long j = 0; j < n[1]; ++j)
       for (long i = 0; i < n[0]; ++i) {

@@ -21,6 +21,11 @@ namespace sph {
 template <int D>
 Particles<D> buildParticles(const CaseParams& p, const Murnaghan& eos);
 
+/// Number of lattice sites of spacing dp that fill [lo, hi]: the nearest
+/// whole number of spacings, at least one (every box's particles, at
+/// lo + (i + 1/2) dp; a box not a whole number of dp is built to this).
+long latticeSites(double lo, double hi, double dp);
+
 /// The initial density of a boundary particle (a wall's, a gate's, a
 /// structure's) at pos: hydrostatic below the highest fluid block's top
 /// over it (within the kernel support 2h), never below rho0, so water at
